@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
   add_analysis(app, "lem", "Limit equilibrium: methods of slices, critical circle search", options)
       ->callback([&] { run = slopelab::app::run_lem; });
   slopelab::app::register_srm_command(app, options, run);
-  add_analysis(app, "runout", "SPH runout: the section collapses under gravity until at rest", options)->callback([&] { run = slopelab::app::run_runout; });
+  add_analysis(app, "runout", "SPH runout: the section collapses under gravity until at rest", options)
+      ->callback([&] { run = slopelab::app::run_runout; })
+      ->add_flag("--resume", options.resume,
+                 "Continue from the last checkpoint in the result folder (sph.checkpoint_interval)");
   add_analysis(app, "compare", "Teaching view: every method on one slope, side by side", options)
       ->callback([&] { run = slopelab::app::run_compare; });
   add_analysis(app, "seepage", "FE seepage: variably saturated Richards flow, rainfall, seepage faces", options)->callback([&] { run = slopelab::app::run_seepage; });

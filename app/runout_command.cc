@@ -10,7 +10,9 @@
 #include "app/figures.h"
 #include "app/section_json.h"
 #include "core/case.h"
+#include "core/dry.h"
 #include "core/output.h"
+#include "coupling/pore_pressure_source.h"
 #include "sph/runout.h"
 
 namespace slopelab::app {
@@ -50,6 +52,14 @@ int run_runout(const RunOptions& options) {
   const fs::path folder = output_folder(options);
   sph::RunoutOptions run_options;
   run_options.snapshot_folder = folder / "snapshots";
+  // Checkpoints every sph.checkpoint_interval; --resume continues from the
+  // last one (docs/sph.md).
+  run_options.checkpoint_file = folder / "checkpoint.bin";
+  run_options.resume = options.resume;
+  // Pore water from [water] (phreatic line, ru, rising table, FE seepage):
+  // effective stresses and the pore-pressure gradient term (seed 003 eq. 8).
+  std::shared_ptr<core::PorePressureField> water = coupling::make_pore_pressure_field(study_case);
+  if (!dynamic_cast<const core::Dry*>(water.get())) run_options.pore_pressure = std::move(water);
   // Progress on a terminal only (simulated time, steps/s, ETA).
   const bool show_progress = !options.quiet && !options.json && isatty(fileno(stderr));
   if (show_progress)

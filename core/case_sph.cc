@@ -34,6 +34,7 @@ std::vector<KeySpec> sph_schema_keys() {
       fallback(key("sph.gravity_loading.elastic", K::boolean, "Hold the soil linear elastic during gravity loading (then the initial stress is the elastic one)."), 1.0, "true"),
       fallback(range(key("sph.kinetic_energy_tolerance", K::number, "The runout is at rest (and ends) when the kinetic energy, past its peak, falls below this fraction of the peak."), 0.0, false, 1.0, false), 1e-3),
       unit(fallback(above(key("sph.output_interval", K::number, "Simulated time between field snapshots (HDF5 + XDMF) and history rows."), 0.0), 0.1), "s"),
+      unit(fallback(range(key("sph.checkpoint_interval", K::number, "Simulated runout time between checkpoints (results/<case>/checkpoint.bin, rewritten atomically); slopelab runout --resume continues from the last one and reproduces the uninterrupted run. 0: no checkpoints."), 0.0, true, 1e9, true), 0.0), "s"),
       fallback(range(key("sph.strength_factor", K::number, "Strength reduction factor F for the runout: c / F and atan(tan(phi) / F)."), 1.0, true, 100.0, true), 1.0),
       choices(fallback_text(key("sph.walls", K::string_list, "Section sides closed by free-roller walls (ghost particles, seed 004 eq. 8-9); the base is always a fixed wall. A particle leaving an open side stops the run."), "[\"left\", \"right\"]"), {"left", "right"}),
   };
@@ -72,6 +73,7 @@ std::optional<SphSettings> read_sph(const TableReader& top) {
   sph.kinetic_energy_tolerance =
       table->number("kinetic_energy_tolerance").value_or(sph.kinetic_energy_tolerance);
   sph.output_interval = table->number("output_interval").value_or(sph.output_interval);
+  sph.checkpoint_interval = table->number("checkpoint_interval").value_or(sph.checkpoint_interval);
   sph.strength_factor = table->number("strength_factor").value_or(sph.strength_factor);
   if (auto walls = table->string_list("walls")) sph.walls = *walls;
   return sph;

@@ -31,6 +31,7 @@ struct SphSettings {
   bool loading_elastic = true;              // hold the soil elastic meanwhile
   double kinetic_energy_tolerance = 1e-3;   // runout at rest: E_k / peak E_k
   double output_interval = 0.1;             // s between snapshots
+  double checkpoint_interval = 0.0;         // s of runout between checkpoints (0: none)
   double strength_factor = 1.0;             // F: c / F, atan(tan φ / F)
   std::vector<std::string> walls{"left", "right"};  // free-roller walls
 };

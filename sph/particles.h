@@ -31,6 +31,9 @@ struct Particles {
   std::vector<double> density;                // kg/m3
   std::vector<Tensor> stress;                 // Pa, Cauchy, tension positive
   std::vector<double> plastic_shear_strain;   // accumulated, equivalent
+  // Pa, compression positive (core::PorePressureField); `stress` is then
+  // the effective stress σ' = σ + u δ (seed 003 eq. 8).
+  std::vector<double> pore_pressure;
   std::vector<int> material;                  // index into the section's materials
   std::vector<std::int64_t> id;               // stable through reordering
 
@@ -45,6 +48,7 @@ struct Particles {
     density.push_back(particle_density);
     stress.push_back(Tensor::Zero());
     plastic_shear_strain.push_back(0.0);
+    pore_pressure.push_back(0.0);
     material.push_back(material_index);
     id.push_back(particle_id);
   }
@@ -57,6 +61,7 @@ struct Particles {
     density.resize(n);
     stress.resize(n);
     plastic_shear_strain.resize(n);
+    pore_pressure.resize(n);
     material.resize(n);
     id.resize(n);
   }
@@ -70,6 +75,7 @@ struct Particles {
     density[to] = source.density[from];
     stress[to] = source.stress[from];
     plastic_shear_strain[to] = source.plastic_shear_strain[from];
+    pore_pressure[to] = source.pore_pressure[from];
     material[to] = source.material[from];
     id[to] = source.id[from];
   }

@@ -11,6 +11,7 @@
 #include <memory>
 #include <sstream>
 
+#include "sph/checkpoint.h"
 #include "sph/constitutive_model.h"
 #include "sph/particle_generation.h"
 #include "sph/snapshot_writer.h"
@@ -76,6 +77,31 @@ double front_position(const SphSolver<2>& solver, const core::Section& section, 
   }
   return front;
 }
+
+// A checksum of the case's input (its TOML echoed as JSON): a checkpoint is
+// only resumed by the case that wrote it (FNV-1a, 64 bit).
+std::uint64_t study_fingerprint(const core::Case& study_case) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (unsigned char c : study_case.input_json) {
+    hash ^= c;
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+// A field seen at one fixed time (gravity loading under the water of t = 0).
+class FrozenPorePressure final : public core::PorePressureField {
+ public:
+  FrozenPorePressure(std::shared_ptr<const core::PorePressureField> field, double time)
+      : field_(std::move(field)), time_(time) {}
+  double pore_pressure(const core::Point& point, double) const override {
+    return field_->pore_pressure(point, time_);
+  }
+
+ private:
+  std::shared_ptr<const core::PorePressureField> field_;
+  double time_;
+};
 
 double highest_soil(const SphSolver<2>& solver) {
   double top = std::numeric_limits<double>::lowest();
@@ -147,6 +173,8 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
                            ":1: sph.sound_speed: no material has youngs_modulus (expected "
                            "sound_speed or the materials' stiffness)"});
   SphSolver<2> solver(std::move(soil), std::move(boundary), settings, std::move(loading_models));
+  if (options.pore_pressure)
+    solver.set_pore_pressure(std::make_shared<FrozenPorePressure>(options.pore_pressure, 0.0));
   result.n_particles = solver.n_soil();
   result.n_boundary_particles = solver.n_boundary();
   result.dx = config.dx;
@@ -167,7 +195,11 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
     progress.kinetic_energy = solver.kinetic_energy();
     options.progress(progress);
   };
-  {
+  // A resumed run restores everything from the checkpoint instead
+  // (including the loading's result), so the loading is skipped.
+  const bool resuming = options.resume && !options.checkpoint_file.empty() &&
+                        std::filesystem::exists(options.checkpoint_file);
+  if (!resuming) {
     // Run in slices so that progress can be reported.
     const auto phase_start = Clock::now();
     auto last_report = phase_start;
@@ -202,12 +234,12 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
     }
   }
 
-  // The runout with the (reduced) strength, from rest.
-  solver.restart_from_current_state();
+  // The runout with the (reduced) strength, from rest, under the water of
+  // the runout's time.
   solver.set_models(std::move(runout_models));
+  if (options.pore_pressure) solver.set_pore_pressure(options.pore_pressure, 0.0);
   result.toe_direction = section.faces_left() ? -1 : +1;
   result.initial_toe = initial_toe(section, result.toe_direction);
-  result.initial_height = highest_soil(solver);
   std::unique_ptr<SnapshotWriter> snapshots;
   if (!options.snapshot_folder.empty())
     snapshots = std::make_unique<SnapshotWriter>(options.snapshot_folder);
@@ -216,11 +248,67 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
                               front_position(solver, section, result.initial_toe, result.toe_direction)});
     if (snapshots) snapshots->write(solver.particles(), solver.n_soil(), solver.time());
   };
-  record();
-  const auto phase_start = Clock::now();
-  auto last_report = phase_start;
   double next_output = config.output_interval;
+  double next_checkpoint = config.checkpoint_interval;
   bool past_peak = false;
+  // The loop's bookkeeping goes into the checkpoint with the solver state,
+  // so that the resumed loop takes the same decisions at the same steps.
+  auto write_checkpoint = [&]() {
+    CheckpointWriter writer;
+    writer.put<std::uint64_t>(study_fingerprint(study_case));
+    solver.write_state(writer);
+    writer.put(result.loading);
+    writer.put(result.initial_height);
+    writer.put(result.peak_kinetic_energy);
+    writer.put<std::uint8_t>(past_peak);
+    writer.put(next_output);
+    writer.put(next_checkpoint);
+    writer.put_vector(result.history);
+    std::vector<SnapshotWriter::Entry> entries;
+    if (snapshots) entries = snapshots->entries();
+    writer.put<std::uint64_t>(entries.size());
+    for (const auto& entry : entries) {
+      writer.put_string(entry.file);
+      writer.put(entry.time);
+      writer.put<std::uint64_t>(entry.n_particles);
+    }
+    write_checkpoint_file(options.checkpoint_file, writer);
+    ++result.checkpoints_written;
+  };
+  if (resuming) {
+    CheckpointReader reader = read_checkpoint_file(options.checkpoint_file);
+    try {
+      if (reader.get<std::uint64_t>() != study_fingerprint(study_case))
+        throw CheckpointError("it was written for another case or other [sph] settings");
+      solver.read_state(reader);
+      result.loading = reader.get<GravityLoadingResult>();
+      result.initial_height = reader.get<double>();
+      result.peak_kinetic_energy = reader.get<double>();
+      past_peak = reader.get<std::uint8_t>() != 0;
+      next_output = reader.get<double>();
+      next_checkpoint = reader.get<double>();
+      result.history = reader.get_vector<RunoutHistoryRow>();
+      std::vector<SnapshotWriter::Entry> entries(reader.get<std::uint64_t>());
+      for (auto& entry : entries) {
+        entry.file = reader.get_string();
+        entry.time = reader.get<double>();
+        entry.n_particles = reader.get<std::uint64_t>();
+      }
+      if (!reader.at_end()) throw CheckpointError("trailing data");
+      if (snapshots) snapshots->restore(std::move(entries));
+    } catch (const CheckpointError& error) {
+      throw CheckpointError("cannot resume from " + options.checkpoint_file.string() + ": " +
+                            error.what());
+    }
+    result.resumed_from = solver.time();
+  } else {
+    solver.restart_from_current_state();
+    result.initial_height = highest_soil(solver);
+    record();
+  }
+  const auto phase_start = Clock::now();
+  const long first_step = solver.steps();
+  auto last_report = phase_start;
   while (solver.time() < config.end_time) {
     solver.step();
     const double energy = solver.kinetic_energy();
@@ -234,8 +322,18 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
       result.at_rest = true;
       break;
     }
+    if (config.checkpoint_interval > 0.0 && !options.checkpoint_file.empty() &&
+        solver.time() >= next_checkpoint - 1e-12) {
+      next_checkpoint += config.checkpoint_interval;
+      write_checkpoint();
+      if (options.stop_after_checkpoints > 0 &&
+          result.checkpoints_written >= options.stop_after_checkpoints)
+        throw RunoutInterrupted("stopped after checkpoint " +
+                                std::to_string(result.checkpoints_written) + " at t = " +
+                                std::to_string(solver.time()) + " s");
+    }
     if (seconds_since(last_report) > 0.5) {
-      report("runout", config.end_time, phase_start, 0);
+      report("runout", config.end_time, phase_start, first_step);
       last_report = Clock::now();
     }
   }
@@ -283,7 +381,9 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
   result.elapsed_s = seconds_since(start);
   const double run_seconds = seconds_since(phase_start);
   result.particle_steps_per_second =
-      run_seconds > 0.0 ? static_cast<double>(result.n_particles) * result.steps / run_seconds : 0.0;
+      run_seconds > 0.0
+          ? static_cast<double>(result.n_particles) * (result.steps - first_step) / run_seconds
+          : 0.0;
   return result;
 }
 
@@ -316,6 +416,8 @@ nlohmann::json to_json(const RunoutResult& r) {
       {"particle_steps_per_second", r.particle_steps_per_second},
       {"elapsed_s", r.elapsed_s},
       {"snapshots", r.n_snapshots},
+      {"checkpoints_written", r.checkpoints_written},
+      {"resumed_from", r.resumed_from},
   };
 }
 

@@ -15,10 +15,13 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/case.h"
+#include "core/pore_pressure_field.h"
 #include "sph/gravity_loading.h"
 
 namespace slopelab::sph {
@@ -37,6 +40,26 @@ struct RunoutOptions {
   std::function<void(const RunoutProgress&)> progress;
   // Where HDF5 + XDMF snapshots go (every output_interval); empty: none.
   std::filesystem::path snapshot_folder;
+  // The checkpoint file, rewritten atomically every sph.checkpoint_interval
+  // of simulated runout time (empty or interval 0: none).
+  std::filesystem::path checkpoint_file;
+  // Continue from checkpoint_file when it exists (else run from the start):
+  // the result equals the uninterrupted run's bit for bit for the same
+  // thread count (history, surface, particles, snapshots).
+  bool resume = false;
+  // Pore water (seed 003 eq. 8): u at every particle from this field, at
+  // the runout's time (t = 0 when the runout starts); during gravity loading
+  // the field at t = 0. None: dry.
+  std::shared_ptr<const core::PorePressureField> pore_pressure;
+  // Tests: throw RunoutInterrupted after writing this many checkpoints
+  // (0: never), as a run killed right after a checkpoint would stop.
+  int stop_after_checkpoints = 0;
+};
+
+// The run stopped on purpose (RunoutOptions::stop_after_checkpoints).
+class RunoutInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 struct RunoutHistoryRow {
@@ -74,6 +97,8 @@ struct RunoutResult {
   std::vector<std::array<double, 6>> final_particles;
   std::filesystem::path xdmf;  // empty when no snapshots
   std::size_t n_snapshots = 0;
+  int checkpoints_written = 0;  // by this process
+  double resumed_from = -1.0;   // s of runout time of the checkpoint resumed (−1: none)
 };
 
 // Throws core::CaseError for missing [sph] or material data,

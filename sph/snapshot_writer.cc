@@ -24,7 +24,7 @@ constexpr FieldLayout fields[] = {
     {"position", 3},  {"velocity", 3},  {"displacement", 3}, {"stress_xx", 1},
     {"stress_yy", 1}, {"stress_zz", 1}, {"stress_xy", 1},    {"mean_stress", 1},
     {"sqrt_j2", 1},   {"plastic_shear_strain", 1},           {"material", 1},
-    {"id", 1},
+    {"id", 1},        {"pore_pressure", 1},
 };
 
 void write_dataset(hid_t file, const std::string& name, const std::vector<double>& values,
@@ -71,6 +71,7 @@ fs::path SnapshotWriter::write(const Particles<dim>& particles, std::size_t n, d
     data[9].push_back(particles.plastic_shear_strain[i]);
     data[10].push_back(particles.material[i]);
     data[11].push_back(static_cast<double>(particles.id[i]));
+    data[12].push_back(particles.pore_pressure[i]);
   }
   const hid_t file = H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("cannot create " + temporary.string());

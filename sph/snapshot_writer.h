@@ -7,8 +7,9 @@
 //
 // Fields per particle: position (3 components; z = 0 in 2D), velocity,
 // displacement, stress_xx, stress_yy, stress_zz, stress_xy (Pa, tension
-// positive), mean_stress (I1/3), sqrt_j2, plastic_shear_strain, material,
-// id.
+// positive; effective stress when there is pore water), mean_stress (I1/3),
+// sqrt_j2, plastic_shear_strain, material, id, pore_pressure (Pa,
+// compression positive).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,12 +28,17 @@ class SnapshotWriter {
   const std::filesystem::path& xdmf_path() const { return xdmf_path_; }
   std::size_t n_snapshots() const { return entries_.size(); }
 
- private:
   struct Entry {
     std::string file;  // relative to the folder
     double time;
     std::size_t n_particles;
   };
+  // The series so far, and its restoration when a run resumes from a
+  // checkpoint (the HDF5 files of those entries are already on disk).
+  const std::vector<Entry>& entries() const { return entries_; }
+  void restore(std::vector<Entry> entries) { entries_ = std::move(entries); }
+
+ private:
   void write_xdmf() const;
 
   std::filesystem::path folder_;

@@ -4,11 +4,13 @@
 #include "sph/solver.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 
 #include "sph/cubic_spline_kernel.h"
 #include "sph/wendland_c2_kernel.h"
@@ -160,6 +162,8 @@ void SphSolver<dim>::compute_accelerations_with(const Kernel& kernel) {
   const double c = settings_.sound_speed;  // c_ij = (c_i + c_j)/2 = c: one sound speed
   const double alpha = settings_.viscosity_alpha, beta_pi = settings_.viscosity_beta;
   const double n_exponent = settings_.stress_exponent;
+  const double gravity_normal = settings_.gravity * std::cos(settings_.gravity_tilt);
+  const double gravity_along_x = settings_.gravity * std::sin(settings_.gravity_tilt);
   const double inverse_w_spacing = 1.0 / kernel.value(settings_.dx);
   const bool artificial_stress = settings_.stress_epsilon > 0.0;
   const std::size_t boundary_end = n_soil_ + n_boundary_;
@@ -174,6 +178,10 @@ void SphSolver<dim>::compute_accelerations_with(const Kernel& kernel) {
     const Matrix sigma_i = particles_.stress[i].template topLeftCorner<dim, dim>() / (rho_i * rho_i);
     const Matrix& r_i = artificial_stress_[i];
     const double wall_distance_i = wall_distance(x_i);
+    const bool with_water = settings_.pore_pressure != nullptr;
+    const double u_i = particles_.pore_pressure[i];
+    Vector<dim> pore_sum = Vector<dim>::Zero();
+    Matrix pore_moment = Matrix::Zero();
     Vector<dim> acceleration = Vector<dim>::Zero();
 
     cells_.for_each_candidate(x_i, [&](std::size_t j, const Vector<dim>& x_j) {
@@ -184,7 +192,7 @@ void SphSolver<dim>::compute_accelerations_with(const Kernel& kernel) {
       const Vector<dim> grad_w = (kernel.derivative(r) / r) * x_ij;  // ∇_i W_ij
 
       Vector<dim> v_j;
-      double rho_j, m_j;
+      double rho_j, m_j, u_j = particles_.pore_pressure[j];
       Matrix pair_stress;  // σ_i/ρ_i² + σ_j/ρ_j²
       const Matrix* r_j;
       if (j < n_soil_ || j >= boundary_end) {  // soil or ghost
@@ -203,8 +211,25 @@ void SphSolver<dim>::compute_accelerations_with(const Kernel& kernel) {
         // 2012): with σ_B = σ_A alone the base sees no stress gradient and
         // seeds a row-by-row checkerboard of σ_v (the geostatic test shows
         // ±10 % near the base without it).
+        // With gravity tilted (an inclined base) the same extrapolation of
+        // the traction on the base plane, ∂σ^{0v}/∂y = −ρ g_0, gives σ_B^{0v}
+        // = σ_A^{0v} + ρ_A g_0 (y_A − y_B). Without it the base supplies no
+        // shear-stress gradient, the bottom row feels about half of the
+        // gradient that holds it, and a layer on a 20° incline with φ = 30°
+        // crept while its bottom row slid at the layer's speed on a 25° one
+        // (test SphSolver.BlockOnInclineHoldsAboveAndSlidesBelowFrictionAngle).
         pair_stress = 2.0 * sigma_i;
-        pair_stress(dim - 1, dim - 1) -= settings_.gravity * (x_i[dim - 1] - x_j[dim - 1]) / rho_i;
+        const double depth_below = x_i[dim - 1] - x_j[dim - 1];
+        pair_stress(dim - 1, dim - 1) -= gravity_normal * depth_below / rho_i;
+        // In saturated soil the particles carry the effective stress, whose
+        // gradient is the buoyant weight: σ'_B^{vv} = σ'_A^{vv} − ρ_A g
+        // (y_A − y_B) + (u_B − u_A) (total stress extrapolated as above,
+        // minus the pore pressure of each particle).
+        if (with_water) pair_stress(dim - 1, dim - 1) += (u_j - u_i) / (rho_i * rho_i);
+        if (gravity_along_x != 0.0) {
+          pair_stress(0, dim - 1) += gravity_along_x * depth_below / rho_i;
+          pair_stress(dim - 1, 0) += gravity_along_x * depth_below / rho_i;
+        }
         r_j = &r_i;
       }
       // Artificial viscosity (seed 003 eq. 3-4, Monaghan 1992), only for
@@ -223,7 +248,27 @@ void SphSolver<dim>::compute_accelerations_with(const Kernel& kernel) {
         pair_stress += f * (r_i + *r_j);
       }
       acceleration += m_j * (pair_stress * grad_w);
+      if (with_water) {
+        const double volume_j = m_j / rho_j;
+        pore_sum += volume_j * (u_j - u_i) * grad_w;
+        pore_moment += volume_j * grad_w * (-x_ij).transpose();
+      }
     });
+    // Pore-pressure gradient as a separate term (seed 003 eq. 8, Bui et al.
+    // 2009): −∇u/ρ_i with ∇u ≈ Σ_j V_j (u_j − u_i) ∇_i W_ij, which vanishes
+    // for a constant u (seed 003's Σ_j m_j/(ρ_i ρ_j) (p_wj − p_wi) ∂W_ij/∂x,
+    // the sign taken so that the soil is pushed down the pressure gradient:
+    // the saturated column test pins it). Renormalised by the kernel's first
+    // moment A = Σ_j V_j ∇_i W_ij ⊗ (x_j − x_i) (Randles & Libersky 1996;
+    // A ≈ I inside): near the free surface the missing neighbours would
+    // otherwise count as u_j = u_i, and the top rows of a saturated column
+    // lost a buoyancy of about γ_w dx/2, an offset of 0.26 kPa in σ'_v all
+    // the way down (16 % at 0.18 m depth).
+    if (with_water) {
+      const Eigen::FullPivLU<Matrix> lu(pore_moment);
+      const Vector<dim> gradient = lu.isInvertible() ? Vector<dim>(lu.solve(pore_sum)) : pore_sum;
+      acceleration -= gradient / rho_i;
+    }
     acceleration_[i] = acceleration;
   }
 }
@@ -292,8 +337,26 @@ void SphSolver<dim>::with_kernel(Function&& function) const {
     function(WendlandC2Kernel<dim>(settings_.smoothing_length));
 }
 
+// u at the soil and boundary particles (the ghosts copy theirs from the
+// particle they mirror, which is the hydrostatic mirror image across a
+// vertical wall). core::Point is the section's (x, vertical) plane.
+template <int dim>
+void SphSolver<dim>::update_pore_pressures() {
+  if (!settings_.pore_pressure) return;
+  const core::PorePressureField& field = *settings_.pore_pressure;
+  const double time = time_ + settings_.pore_pressure_time_offset;
+  const std::size_t n = n_soil_ + n_boundary_;
+#pragma omp parallel for schedule(static) if (parallel_)
+  for (long k = 0; k < static_cast<long>(n); ++k) {
+    const Vector<dim>& x = particles_.position[static_cast<std::size_t>(k)];
+    particles_.pore_pressure[static_cast<std::size_t>(k)] =
+        field.pore_pressure(core::Point{x[0], x[dim - 1]}, time);
+  }
+}
+
 template <int dim>
 void SphSolver<dim>::prepare_neighbours() {
+  update_pore_pressures();
   build_ghosts();
   cells_.build(particles_.position, 2.0 * settings_.smoothing_length);
   compute_artificial_stress();
@@ -312,14 +375,16 @@ void SphSolver<dim>::compute_rates() {
 template <int dim>
 void SphSolver<dim>::kick() {
   const double dt = time_step_;
-  const double gravity = settings_.gravity;
+  const double gravity_normal = settings_.gravity * std::cos(settings_.gravity_tilt);
+  const double gravity_along_x = settings_.gravity * std::sin(settings_.gravity_tilt);
   const double damping = local_damping_;
 #pragma omp parallel for schedule(static) if (parallel_)
   for (long k = 0; k < static_cast<long>(n_soil_); ++k) {
     const std::size_t i = static_cast<std::size_t>(k);
     Vector<dim>& v = particles_.velocity[i];
     Vector<dim> a = acceleration_[i];
-    a[dim - 1] -= gravity;
+    a[dim - 1] -= gravity_normal;
+    a[0] += gravity_along_x;
     if (damping > 0.0)
       for (int d = 0; d < dim; ++d)
         if (v[d] != 0.0) a[d] -= damping * std::abs(a[d]) * (v[d] > 0.0 ? 1.0 : -1.0);
@@ -416,8 +481,13 @@ void SphSolver<dim>::check_state() const {
 
 template <int dim>
 void SphSolver<dim>::sort_soil_by_cell() {
-  // Cell order of the soil particles alone (the cell list indexes all).
-  const auto& order = cells_.sorted_index();
+  // Cell order of the soil particles alone, from the current positions (so
+  // that the order depends on the state only, which a checkpoint holds).
+  std::vector<Vector<dim>> soil_positions(particles_.position.begin(),
+                                          particles_.position.begin() + n_soil_);
+  CellList<dim> soil_cells;
+  soil_cells.build(soil_positions, 2.0 * settings_.smoothing_length);
+  const auto& order = soil_cells.sorted_index();
   Particles<dim> sorted;
   sorted.resize(n_soil_);
   std::size_t next = 0;
@@ -433,8 +503,6 @@ void SphSolver<dim>::sort_soil_by_cell() {
 // symplectic (leapfrog-equivalent) one for the elastic wave system.
 template <int dim>
 void SphSolver<dim>::step() {
-  // Re-sort with the previous step's cell list (still a valid permutation
-  // of the soil particles; nearly the cell order of the current positions).
   if (steps_ > 0 && steps_ % sort_interval == 0) sort_soil_by_cell();
   prepare_neighbours();
   with_kernel([&](const auto& kernel) {
@@ -446,6 +514,69 @@ void SphSolver<dim>::step() {
   time_ += time_step_;
   ++steps_;
   check_state();
+}
+
+template <int dim>
+void SphSolver<dim>::write_state(CheckpointWriter& writer) const {
+  writer.put<std::int32_t>(dim);
+  writer.put<std::uint64_t>(n_soil_);
+  writer.put<std::uint64_t>(n_boundary_);
+  const std::size_t n = n_soil_ + n_boundary_;  // ghosts are rebuilt every step
+  auto first = [n](const auto& values) {
+    using Value = typename std::decay_t<decltype(values)>::value_type;
+    return std::vector<Value>(values.begin(), values.begin() + n);
+  };
+  writer.put_vector(first(particles_.position));
+  writer.put_vector(first(particles_.velocity));
+  writer.put_vector(first(particles_.initial_position));
+  writer.put_vector(first(particles_.mass));
+  writer.put_vector(first(particles_.density));
+  writer.put_vector(first(particles_.stress));
+  writer.put_vector(first(particles_.plastic_shear_strain));
+  writer.put_vector(first(particles_.material));
+  writer.put_vector(first(particles_.id));
+  writer.put(time_);
+  writer.put(time_step_);
+  writer.put<std::int64_t>(steps_);
+  writer.put<std::int64_t>(wall_reflections_);
+  writer.put(local_damping_);
+  writer.put_vector(settings_.walls);
+}
+
+template <int dim>
+void SphSolver<dim>::read_state(CheckpointReader& reader) {
+  if (reader.get<std::int32_t>() != dim) throw CheckpointError("checkpoint of another dimension");
+  const auto n_soil = reader.get<std::uint64_t>();
+  const auto n_boundary = reader.get<std::uint64_t>();
+  if (n_soil != n_soil_ || n_boundary != n_boundary_)
+    throw CheckpointError("checkpoint of " + std::to_string(n_soil) + " soil and " +
+                          std::to_string(n_boundary) + " boundary particles, this run has " +
+                          std::to_string(n_soil_) + " and " + std::to_string(n_boundary_) +
+                          " (not the same case or dx)");
+  const std::size_t n = n_soil_ + n_boundary_;
+  particles_.resize(n);
+  auto take = [n](auto& target, auto values) {
+    if (values.size() != n) throw CheckpointError("checkpoint with inconsistent particle arrays");
+    target = std::move(values);
+  };
+  take(particles_.position, reader.get_vector<Vector<dim>>());
+  take(particles_.velocity, reader.get_vector<Vector<dim>>());
+  take(particles_.initial_position, reader.get_vector<Vector<dim>>());
+  take(particles_.mass, reader.get_vector<double>());
+  take(particles_.density, reader.get_vector<double>());
+  take(particles_.stress, reader.get_vector<Tensor>());
+  take(particles_.plastic_shear_strain, reader.get_vector<double>());
+  take(particles_.material, reader.get_vector<int>());
+  take(particles_.id, reader.get_vector<std::int64_t>());
+  time_ = reader.get<double>();
+  time_step_ = reader.get<double>();
+  steps_ = reader.get<std::int64_t>();
+  wall_reflections_ = reader.get<std::int64_t>();
+  local_damping_ = reader.get<double>();
+  settings_.walls = reader.get_vector<RollerWall>();
+  for (std::size_t i = 0; i < n_soil_; ++i)
+    if (particles_.material[i] < 0 || particles_.material[i] >= static_cast<int>(models_.size()))
+      throw CheckpointError("checkpoint with a material this case does not have");
 }
 
 template <int dim>

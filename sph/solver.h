@@ -16,11 +16,14 @@
 // dt a(σ^n), then σ^{n+1}, ρ^{n+1} from the rates of v^{n+1}, then drift
 // x^{n+1} = x^n + dt v^{n+1}), dt = C h / c.
 #include <memory>
+
+#include "core/pore_pressure_field.h"
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "sph/cell_list.h"
+#include "sph/checkpoint.h"
 #include "sph/constitutive_model.h"
 #include "sph/particles.h"
 
@@ -50,8 +53,19 @@ struct SolverSettings {
   double stress_epsilon = 0.5;    // ε
   double stress_exponent = 2.55;  // n
   double gravity = 9.81;          // m/s2, along −e_{dim−1}
+  // Gravity turned by this angle (rad) from −e_{dim−1} towards +e_0: the
+  // frame of a base inclined at that angle, falling towards +x (tests of
+  // the friction on an incline; 0 for every analysis of a section).
+  double gravity_tilt = 0.0;
   double base = 0.0;              // m, elevation of the fixed base
   std::vector<RollerWall> walls;
+  // Pore water (issue 6; seed 003 eq. 8): u at every soil and boundary
+  // particle from this field, evaluated at the particle's position and at
+  // time time() + pore_pressure_time_offset every step (the particles move
+  // and the field may change in time). The particles' stress is then the
+  // effective stress; none: dry.
+  std::shared_ptr<const core::PorePressureField> pore_pressure;
+  double pore_pressure_time_offset = 0.0;  // s
   // Below this many soil particles the loops run on one thread: a step of a
   // few thousand particles takes well under a millisecond, less than the
   // cost of waking and joining the threads six times per step (far less on
@@ -80,6 +94,15 @@ class SphSolver {
 
   // Replaces the constitutive models (gravity loading → runout).
   void set_models(std::vector<std::unique_ptr<ConstitutiveModel>> models);
+  // Replaces the roller walls (a gate that held the soil during gravity
+  // loading is removed at the start of the runout, as in the experiment).
+  void set_walls(std::vector<RollerWall> walls) { settings_.walls = std::move(walls); }
+  // Replaces the pore-pressure field (see SolverSettings::pore_pressure).
+  void set_pore_pressure(std::shared_ptr<const core::PorePressureField> field,
+                         double time_offset = 0.0) {
+    settings_.pore_pressure = std::move(field);
+    settings_.pore_pressure_time_offset = time_offset;
+  }
   // Local damping coefficient (seed 002; 0 = none): each acceleration
   // component is reduced by damping |a| against the velocity.
   void set_local_damping(double damping) { local_damping_ = damping; }
@@ -87,6 +110,15 @@ class SphSolver {
   void restart_from_current_state();
 
   void step();
+  // The whole state that the next steps depend on (soil and boundary
+  // particles in their storage order, time, step count, reflections,
+  // damping, walls): a solver built from the same case that reads it
+  // continues bit for bit as the one that wrote it (for a fixed thread
+  // count). The constitutive models are not included (set_models).
+  void write_state(CheckpointWriter& writer) const;
+  // Throws CheckpointError when the checkpoint does not fit this solver
+  // (dimension, particle counts).
+  void read_state(CheckpointReader& reader);
   double time() const { return time_; }
   double time_step() const { return time_step_; }
   long steps() const { return steps_; }
@@ -115,6 +147,7 @@ class SphSolver {
  private:
   using Matrix = Eigen::Matrix<double, dim, dim>;
   void build_ghosts();
+  void update_pore_pressures();
   void compute_artificial_stress();
   void prepare_neighbours();
   template <class Function>

@@ -1,0 +1,38 @@
+#include "sph/checkpoint.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "core/output.h"
+
+namespace slopelab::sph {
+
+void write_checkpoint_file(const std::filesystem::path& path, const CheckpointWriter& writer) {
+  CheckpointWriter framed;
+  framed.put_string(checkpoint_magic);
+  framed.put<std::uint32_t>(checkpoint_version);
+  core::write_file_atomically(path, framed.data() + writer.data());
+}
+
+CheckpointReader read_checkpoint_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("cannot read the checkpoint " + path.string());
+  std::ostringstream content;
+  content << in.rdbuf();
+  CheckpointReader reader(content.str());
+  try {
+    if (reader.get_string() != checkpoint_magic) throw CheckpointError("");
+    const auto version = reader.get<std::uint32_t>();
+    if (version != checkpoint_version)
+      throw CheckpointError(path.string() + " is a checkpoint of format version " +
+                            std::to_string(version) + ", this build reads version " +
+                            std::to_string(checkpoint_version));
+  } catch (const CheckpointError& error) {
+    if (std::string(error.what()).empty() || std::string(error.what()) == "checkpoint truncated")
+      throw CheckpointError(path.string() + " is not a slopelab SPH checkpoint");
+    throw;
+  }
+  return reader;
+}
+
+}  // namespace slopelab::sph
