@@ -2,6 +2,7 @@ add_library(slopelab_app
   check_command.cc
   compare_command.cc
   figures.cc
+  footing_command.cc
   lem_command.cc
   runout_command.cc
   seepage_command.cc

@@ -10,6 +10,7 @@
 
 #include "app/check_command.h"
 #include "app/compare_command.h"
+#include "app/footing_command.h"
 #include "app/lem_command.h"
 #include "app/runout_command.h"
 #include "app/seepage_command.h"
@@ -60,6 +61,7 @@ int main(int argc, char** argv) {
   add_analysis(app, "lem", "Limit equilibrium: methods of slices, critical circle search", options)
       ->callback([&] { run = slopelab::app::run_lem; });
   slopelab::app::register_srm_command(app, options, run);
+  slopelab::app::register_footing_command(app, options, run);
   add_analysis(app, "runout", "SPH runout: the section collapses under gravity until at rest", options)
       ->callback([&] { run = slopelab::app::run_runout; })
       ->add_flag("--resume", options.resume,

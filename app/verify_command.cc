@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "app/footing_command.h"
 #include "app/lem_command.h"
 #include "app/srm_command.h"
 #include "core/output.h"
@@ -45,6 +46,12 @@ std::map<std::string, coupling::SolverRunner> solver_runners() {
     if (study_case.srm) {
       const nlohmann::json summary = run_fem_srm(study_case, output, false);
       values.push_back({"srm", "fos", summary["srm"]["fos"].get<double>()});
+    }
+    if (study_case.footing) {
+      const nlohmann::json summary = run_fem_footing(study_case, output, false, false);
+      values.push_back({"footing", "q_u", summary["footing"]["q_u_kPa"].get<double>()});
+      for (const auto& [name, value] : summary["footing"]["normalised"].items())
+        values.push_back({"footing", name, value.get<double>()});
     }
     return values;
   };

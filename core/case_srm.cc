@@ -34,6 +34,8 @@ std::vector<KeySpec> fem_solver_keys(const std::string& table, const std::string
       fallback(range(key(table + ".max_cutbacks", K::integer, "How often a failed increment may be halved; failing at the smallest increment is non-convergence."), 0.0, true, 20.0, true), defaults.max_cutbacks),
       fallback(range(key(table + ".newton_tolerance", K::number, "Newton convergence: norm of the out-of-balance force over the norm of the external (or internal) force. Points near the yield surface switching between elastic and plastic make the residual only piecewise smooth, so much tighter values stall; PLAXIS uses 1e-2 (tolerated error)."), 0.0, false, 1e-2, true), defaults.newton_tolerance),
       fallback(range(key(table + ".max_iterations", K::integer, "Newton iterations per increment before it counts as not converged."), 2.0, true, 1000.0, true), defaults.max_iterations),
+      choices(fallback_text(key(table + ".integration", K::string, "Gauss quadrature of the cells: full ((p+1) x (p+1) points) or reduced (p x p, as Griffiths & Lane 1999 with 8-node quadrilaterals): fewer incompressibility constraints, so collapse loads of isochoric (phi = 0 or psi = 0) plastic flow are not overestimated by locking."), "\"full\""),
+              {"full", "reduced"}),
   };
 }
 
@@ -48,6 +50,7 @@ FemSolverSettings read_fem_solver(const TableReader& parent) {
   settings.max_cutbacks = static_cast<int>(table->integer("max_cutbacks").value_or(settings.max_cutbacks));
   settings.newton_tolerance = table->number("newton_tolerance").value_or(settings.newton_tolerance);
   settings.max_iterations = static_cast<int>(table->integer("max_iterations").value_or(settings.max_iterations));
+  settings.integration = table->string("integration").value_or(settings.integration);
   return settings;
 }
 
@@ -76,6 +79,8 @@ std::vector<KeySpec> srm_schema_keys() {
       choices(fallback_text(key("footing.criterion", K::string, "How q_u is read from the load-settlement curve: peak-or-plateau (the peak, or the plateau where the pressure grows by less than 1 % over the last 10 % of the settlement, else the pressure at settlement_ratio B), or settlement-ratio (the pressure at settlement_ratio B)."), "\"peak-or-plateau\""),
               {"peak-or-plateau", "settlement-ratio"}),
       fallback(range(key("footing.settlement_ratio", K::number, "Relative settlement s / B at which q_u is read when there is no peak or plateau (or always, criterion = settlement-ratio)."), 0.0, false, 1.0, true), footing.settlement_ratio),
+      fallback(key("footing.weightless", K::boolean, "Ignore the soil's weight in the footing analysis (for the weightless factors N_c and N_q); the surcharge gamma D of an embedded footing still uses the unit weight."), 0.0, "false"),
+      fallback(range(key("footing.refinement_levels", K::integer, "Local refinements of the mesh around the footing: the first splits every cell within B of the footing into four, each further one (k = 2, 3, ...) the cells within B / 2^(k-1) of its edges, where the pressure is singular."), 0.0, true, 6.0, true), footing.refinement_levels),
   };
   keys.insert(keys.end(), footing_keys.begin(), footing_keys.end());
   for (auto&& spec : fem_solver_keys("footing.fem", "footing")) keys.push_back(spec);
@@ -122,6 +127,9 @@ std::optional<FootingSettings> read_footing(const TableReader& top) {
                                    " m stops before settlement_ratio * width = " +
                                    format_number(footing.settlement_ratio * footing.width) +
                                    " m (expected settlement >= settlement_ratio * width)");
+  footing.weightless = table->boolean("weightless").value_or(footing.weightless);
+  footing.refinement_levels =
+      static_cast<int>(table->integer("refinement_levels").value_or(footing.refinement_levels));
   footing.fem = read_fem_solver(*table);
   return footing;
 }

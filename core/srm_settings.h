@@ -18,6 +18,7 @@ struct FemSolverSettings {
   int max_cutbacks = 5;                  // halvings of a failed increment
   double newton_tolerance = 1e-3;        // ‖R‖ / ‖F‖ (PLAXIS: 1e-2)
   int max_iterations = 30;               // Newton iterations per increment
+  std::string integration = "full";      // Gauss (p+1)^2, or "reduced": p^2
 };
 
 struct SrmSettings {
@@ -41,6 +42,8 @@ struct FootingSettings {
   int steps = 50;                      // settlement increments
   std::string criterion = "peak-or-plateau";  // or "settlement-ratio"
   double settlement_ratio = 0.1;       // q_u at s = ratio · B (fallback or criterion)
+  bool weightless = false;             // soil weight ignored (N_c, N_q); γ D still uses it
+  int refinement_levels = 2;           // local mesh refinements around the footing
   FemSolverSettings fem;
 };
 

@@ -32,5 +32,6 @@ target_sources(slopelab_fem PRIVATE
   slip_line.cc
   strength_reduction.cc
   elastoplastic_session.cc
+  strip_footing.cc
 )
-set_source_files_properties(slip_line.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(slip_line.cc strip_footing.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

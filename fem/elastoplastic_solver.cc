@@ -36,7 +36,19 @@
 // max_cutbacks times); failing at the smallest increment is the
 // non-convergence that strength reduction reads as collapse (Griffiths &
 // Lane 1999). The linear systems (non-symmetric when ψ ≠ φ) are solved by
-// UMFPACK.
+// UMFPACK, whose symbolic analysis of the fixed sparsity pattern is done
+// once (ReusableUmfpack); the line search assembles the tangent only with
+// the full step (and again at a shorter step that is taken).
+//
+// Quadrature: Gauss (p+1)² by default, or p² (`integration = "reduced"`,
+// Griffiths & Lane's 8-node elements with 2 × 2 points), which does not lock
+// under isochoric plastic flow (φ = 0 Tresca footing).
+//
+// Footing: a settlement increment starts with a predictor step whose
+// footing DoFs carry the increment as inhomogeneous constraints
+// (apply_footing_predictor); optional local refinement (RefinementZone)
+// with hanging-node constraints, the external force condensed onto the
+// parents of hanging nodes.
 #include "fem/elastoplastic_solver.h"
 
 #include <deal.II/base/quadrature_lib.h>
@@ -56,7 +68,11 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <umfpack.h>
+
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "core/output.h"
@@ -88,6 +104,73 @@ SymmetricTensor<2, 2> in_plane(const SymmetricTensor<2, 3>& stress) {
   return result;
 }
 
+// UMFPACK with the symbolic analysis (column ordering, elimination tree)
+// done once for the sparsity pattern, which never changes between Newton
+// iterations, and only the numeric factorisation repeated; deal.II's
+// SparseDirectUMFPACK redoes both each time. Like deal.II, the CSR arrays
+// of A are handed over as the CSC arrays of Aᵀ and solved with UMFPACK_At;
+// UMFPACK wants the indices of each column sorted.
+class ReusableUmfpack {
+ public:
+  ReusableUmfpack() { umfpack_dl_defaults(control_); }
+  ~ReusableUmfpack() {
+    if (numeric_) umfpack_dl_free_numeric(&numeric_);
+    if (symbolic_) umfpack_dl_free_symbolic(&symbolic_);
+  }
+  ReusableUmfpack(const ReusableUmfpack&) = delete;
+  ReusableUmfpack& operator=(const ReusableUmfpack&) = delete;
+
+  // False when the matrix is singular (a mechanism has formed).
+  bool factorize(const dealii::SparseMatrix<double>& matrix) {
+    if (!symbolic_) analyse(matrix);
+    std::size_t k = 0;
+    for (std::size_t row = 0; row < matrix.m(); ++row)
+      for (auto entry = matrix.begin(row); entry != matrix.end(row); ++entry) raw_[k++] = entry->value();
+    for (std::size_t i = 0; i < values_.size(); ++i) values_[i] = raw_[order_[i]];
+    if (numeric_) umfpack_dl_free_numeric(&numeric_);
+    const auto status = umfpack_dl_numeric(starts_.data(), indices_.data(), values_.data(), symbolic_, &numeric_,
+                                           control_, nullptr);
+    return status == UMFPACK_OK;
+  }
+
+  void solve(const dealii::Vector<double>& rhs, dealii::Vector<double>& x) const {
+    const auto status = umfpack_dl_solve(UMFPACK_At, starts_.data(), indices_.data(), values_.data(), x.data(),
+                                         rhs.data(), numeric_, const_cast<double*>(control_), nullptr);
+    if (status != UMFPACK_OK) throw std::runtime_error("UMFPACK solve failed (status " + std::to_string(status) + ")");
+  }
+
+ private:
+  void analyse(const dealii::SparseMatrix<double>& matrix) {
+    const std::size_t n = matrix.m();
+    starts_.assign(n + 1, 0);
+    indices_.clear();
+    order_.clear();
+    std::vector<std::pair<SuiteSparse_long, std::size_t>> row_entries;
+    std::size_t k = 0;
+    for (std::size_t row = 0; row < n; ++row) {
+      row_entries.clear();
+      for (auto entry = matrix.begin(row); entry != matrix.end(row); ++entry)
+        row_entries.emplace_back(static_cast<SuiteSparse_long>(entry->column()), k++);
+      std::sort(row_entries.begin(), row_entries.end());
+      for (const auto& [column, position] : row_entries) indices_.push_back(column), order_.push_back(position);
+      starts_[row + 1] = static_cast<SuiteSparse_long>(indices_.size());
+    }
+    raw_.resize(k);
+    values_.resize(k);
+    const auto size = static_cast<SuiteSparse_long>(n);
+    const auto status =
+        umfpack_dl_symbolic(size, size, starts_.data(), indices_.data(), nullptr, &symbolic_, control_, nullptr);
+    if (status != UMFPACK_OK) throw std::runtime_error("UMFPACK symbolic analysis failed (status " + std::to_string(status) + ")");
+  }
+
+  double control_[UMFPACK_CONTROL];
+  void* symbolic_ = nullptr;
+  void* numeric_ = nullptr;
+  std::vector<SuiteSparse_long> starts_, indices_;
+  std::vector<std::size_t> order_;
+  std::vector<double> raw_, values_;
+};
+
 }  // namespace
 
 struct ElastoplasticSolver::Impl {
@@ -102,6 +185,8 @@ struct ElastoplasticSolver::Impl {
 
   dealii::AffineConstraints<double> constraints;          // base, sides (homogeneous)
   dealii::AffineConstraints<double> footing_constraints;  // the same plus the footing DoFs
+  dealii::AffineConstraints<double> predictor_constraints;  // footing_constraints with the settlement increment
+  bool using_predictor = false;
   std::vector<dealii::types::global_dof_index> footing_x_dofs, footing_y_dofs;
   dealii::Vector<double> footing_reference;  // displacement when the footing began to push
   bool footing_active = false;
@@ -109,7 +194,9 @@ struct ElastoplasticSolver::Impl {
 
   dealii::SparsityPattern sparsity;
   dealii::SparseMatrix<double> matrix;
-  dealii::Vector<double> external_force;  // F_ext at λ = 1
+  ReusableUmfpack direct_solver;  // symbolic analysis of `sparsity` kept
+  dealii::Vector<double> external_force;  // F_ext at λ = 1, every entry (reactions)
+  dealii::Vector<double> external_force_condensed;  // the same with hanging-node loads moved to their parents
   dealii::Vector<double> rhs;             // −R, constrained entries zero
   dealii::Vector<double> raw_residual;    // R, every entry (reactions)
   dealii::Vector<double> solution, committed_solution;
@@ -128,7 +215,7 @@ struct ElastoplasticSolver::Impl {
       : section(section_),
         setup(setup_),
         fe(dealii::FE_Q<2>(setup_.settings.degree), 2),
-        quadrature(setup_.settings.degree + 1),
+        quadrature(setup_.settings.integration == "reduced" ? setup_.settings.degree : setup_.settings.degree + 1),
         face_quadrature(setup_.settings.degree + 1) {}
 
   // --- set-up --------------------------------------------------------------
@@ -150,8 +237,25 @@ struct ElastoplasticSolver::Impl {
     }
   }
 
+  // Local refinement (RefinementZone): cells whose centre lies within the
+  // radius of the zone's segment.
+  void refine_zones() {
+    for (const RefinementZone& zone : setup.refinements) {
+      const Point<2> a(zone.a.x, zone.a.y), b(zone.b.x, zone.b.y);
+      const dealii::Tensor<1, 2> ab = b - a;
+      const double length_squared = ab.norm_square();
+      for (const auto& cell : triangulation.active_cell_iterators()) {
+        const Point<2> centre = cell->center();
+        const double t = length_squared > 0.0 ? std::clamp(((centre - a) * ab) / length_squared, 0.0, 1.0) : 0.0;
+        if (centre.distance(a + t * ab) <= zone.radius) cell->set_refine_flag();
+      }
+      triangulation.execute_coarsening_and_refinement();
+    }
+  }
+
   void setup_system() {
     build_section_mesh(section, setup.settings.mesh_size, triangulation, setup.side_points);
+    refine_zones();
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(fe);
     n_q = quadrature.size();
@@ -162,6 +266,9 @@ struct ElastoplasticSolver::Impl {
     const dealii::ComponentMask vertical = fe.component_mask(dealii::FEValuesExtractors::Scalar(1));
     for (dealii::AffineConstraints<double>* target : {&constraints, &footing_constraints}) {
       target->clear();
+      // Hanging nodes first, so that a boundary value on a hanging node is
+      // resolved through its parents.
+      dealii::DoFTools::make_hanging_node_constraints(dof_handler, *target);
       dealii::VectorTools::interpolate_boundary_values(dof_handler, boundary_ids::base,
                                                        dealii::Functions::ZeroFunction<2>(2), *target);
       for (auto side : {boundary_ids::left, boundary_ids::right})
@@ -195,10 +302,11 @@ struct ElastoplasticSolver::Impl {
     footing_constraints.close();
 
     dealii::DynamicSparsityPattern pattern(dof_handler.n_dofs(), dof_handler.n_dofs());
-    dealii::DoFTools::make_sparsity_pattern(dof_handler, pattern);
+    // With hanging nodes the condensed matrix couples a node's parents.
+    dealii::DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, true);
     sparsity.copy_from(pattern);
     matrix.reinit(sparsity);
-    for (dealii::Vector<double>* vector : {&external_force, &rhs, &raw_residual, &solution, &committed_solution,
+    for (dealii::Vector<double>* vector : {&external_force, &external_force_condensed, &rhs, &raw_residual, &solution, &committed_solution,
                                            &footing_reference})
       vector->reinit(dof_handler.n_dofs());
 
@@ -232,7 +340,7 @@ struct ElastoplasticSolver::Impl {
       local = 0.0;
       const std::size_t layer = cell->material_id();
       cell_layer[cell->active_cell_index()] = layer;
-      const double unit_weight = section.layer_material(layer).unit_weight;
+      const double unit_weight = setup.body_force_scale * section.layer_material(layer).unit_weight;
       for (unsigned q = 0; q < n_q; ++q) {
         const std::size_t index = cell->active_cell_index() * n_q + q;
         const Point<2>& p = fe_values.quadrature_point(q);
@@ -255,8 +363,7 @@ struct ElastoplasticSolver::Impl {
           if (setup.water)
             pressure += setup.water_unit_weight *
                         setup.water->ponding_depth(p[0], section.surface_elevation(p[0]), setup.time);
-          if (setup.footing && (p[0] < setup.footing->x_min || p[0] > setup.footing->x_max))
-            pressure += setup.footing->surcharge;
+          if (setup.footing) pressure += setup.footing->surcharge;
           if (pressure == 0.0) continue;
           for (unsigned i = 0; i < n_local; ++i)
             local(i) += -pressure * (face_values[displacement].value(i, q) * face_values.normal_vector(q)) *
@@ -266,6 +373,8 @@ struct ElastoplasticSolver::Impl {
       cell->get_dof_indices(dofs);
       for (unsigned i = 0; i < n_local; ++i) external_force(dofs[i]) += local(i);
     }
+    external_force_condensed = external_force;
+    constraints.condense(external_force_condensed);
   }
 
   // --- assembly --------------------------------------------------------------
@@ -274,7 +383,8 @@ struct ElastoplasticSolver::Impl {
   // the trial stresses and histories of every quadrature point. Returns ‖R‖
   // over the free DoFs.
   double assemble(const dealii::Vector<double>& u, double gravity, bool with_matrix) {
-    const dealii::AffineConstraints<double>& active = footing_active ? footing_constraints : constraints;
+    const dealii::AffineConstraints<double>& active =
+        using_predictor ? predictor_constraints : footing_active ? footing_constraints : constraints;
     const dealii::FEValuesExtractors::Vector displacement(0);
     dealii::FEValues<2> fe_values(fe, quadrature, dealii::update_gradients | dealii::update_JxW_values);
     const unsigned n_local = fe.n_dofs_per_cell();
@@ -326,7 +436,7 @@ struct ElastoplasticSolver::Impl {
     // −R = λ F_ext − F_int on the free DoFs; R everywhere for the reactions.
     for (dealii::types::global_dof_index i = 0; i < rhs.size(); ++i) {
       raw_residual(i) -= gravity * external_force(i);
-      if (!active.is_constrained(i)) rhs(i) += gravity * external_force(i);
+      if (!active.is_constrained(i)) rhs(i) += gravity * external_force_condensed(i);
     }
     return rhs.l2_norm();
   }
@@ -349,12 +459,39 @@ struct ElastoplasticSolver::Impl {
 
   // --- one increment ---------------------------------------------------------
 
+  // The first Newton step of a settlement increment (deal.II step-42 does
+  // the same): from the committed state, K δ = −R with the increment Δs of
+  // the footing DoFs as inhomogeneous constraints, so that −K_fc Δs moves
+  // to the right-hand side and the settlement spreads into the soil through
+  // the committed tangent. Setting the footing DoFs alone would strain one
+  // row of elements by Δs / h, yield it all at once and cost Newton tens of
+  // iterations and cut-backs per increment. False if the tangent is singular.
+  bool apply_footing_predictor(const LoadState& target) {
+    predictor_constraints.clear();
+    predictor_constraints.copy_from(footing_constraints);
+    const double increment = target.settlement - committed_load.settlement;
+    for (const auto dof : footing_y_dofs)
+      if (predictor_constraints.is_constrained(dof) && predictor_constraints.get_constraint_entries(dof)->empty())
+        predictor_constraints.set_inhomogeneity(dof, -increment);
+    using_predictor = true;
+    assemble(solution, target.gravity, true);
+    using_predictor = false;
+    dealii::Vector<double> step(solution.size());
+    if (!direct_solver.factorize(matrix)) return false;
+    direct_solver.solve(rhs, step);
+    predictor_constraints.distribute(step);
+    solution += step;
+    return true;
+  }
+
   IncrementLog solve_increment(const LoadState& target) {
     IncrementLog log;
     log.target = target;
     const int max_iterations = setup.settings.max_iterations;
     const double tolerance = setup.settings.newton_tolerance;
     solution = committed_solution;
+    if (footing_active && target.settlement != committed_load.settlement && !apply_footing_predictor(target))
+      return log;  // singular tangent
     if (footing_active) set_footing_displacement(solution, target.settlement);
     double norm = assemble(solution, target.gravity, true);
     dealii::Vector<double> step(solution.size()), trial(solution.size());
@@ -370,28 +507,25 @@ struct ElastoplasticSolver::Impl {
         return log;
       }
       if (iteration == max_iterations) return log;
-      dealii::SparseDirectUMFPACK direct;
-      try {
-        direct.initialize(matrix);
-        direct.vmult(step, rhs);
-      } catch (const std::exception&) {
-        return log;  // singular tangent: a mechanism has formed
-      }
+      if (!direct_solver.factorize(matrix)) return log;  // singular tangent: a mechanism has formed
+      direct_solver.solve(rhs, step);
       active.distribute(step);  // homogeneous: constrained entries stay 0
       // Backtracking line search on ‖R‖ (Armijo with c = 1e-4).
       // Without a decrease, the best step tried is taken (the residual is only
       // piecewise smooth where quadrature points switch between elastic and
       // plastic, so no step may decrease it).
+      // The tangent is assembled with the full step only; a shorter step
+      // that is taken is assembled again with it.
       double alpha = 1.0, trial_norm = 0.0, best_alpha = 1.0, best_norm = HUGE_VAL;
       for (int backtrack = 0;; ++backtrack) {
         trial = solution;
         trial.add(alpha, step);
-        trial_norm = assemble(trial, target.gravity, true);
+        trial_norm = assemble(trial, target.gravity, backtrack == 0);
         if (std::isfinite(trial_norm) && trial_norm < best_norm) best_norm = trial_norm, best_alpha = alpha;
         if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || backtrack == 4) break;
         alpha *= 0.5;
       }
-      if (best_alpha != alpha) {
+      if (best_alpha != alpha || alpha != 1.0) {
         trial = solution;
         trial.add(best_alpha, step);
         trial_norm = assemble(trial, target.gravity, true);
@@ -531,6 +665,34 @@ std::vector<QuadraturePointState> ElastoplasticSolver::quadrature_states(bool la
     states[i].zone = last_iterate ? m.trial_zone[i] : m.committed_zone[i];
   }
   return states;
+}
+
+std::vector<ElastoplasticSolver::NodalDisplacement> ElastoplasticSolver::nodal_displacements(
+    bool failed_increment) const {
+  const Impl& m = *impl_;
+  dealii::Vector<double> u = failed_increment ? m.solution : m.committed_solution;
+  if (failed_increment) u -= m.committed_solution;
+  std::vector<Point<2>> support_points(m.dof_handler.n_dofs());
+  dealii::DoFTools::map_dofs_to_support_points(dealii::MappingQ1<2>(), m.dof_handler, support_points);
+  std::vector<NodalDisplacement> nodes;
+  std::vector<bool> visited(m.dof_handler.n_dofs(), false);
+  std::vector<dealii::types::global_dof_index> dofs(m.fe.n_dofs_per_cell());
+  for (const auto& cell : m.dof_handler.active_cell_iterators()) {
+    cell->get_dof_indices(dofs);
+    // Pair the x and y DoFs of each node (the same base-element index).
+    for (unsigned i = 0; i < dofs.size(); ++i) {
+      const auto [component, node] = m.fe.system_to_component_index(i);
+      if (component != 0 || visited[dofs[i]]) continue;
+      for (unsigned j = 0; j < dofs.size(); ++j)
+        if (m.fe.system_to_component_index(j) == std::make_pair(1u, node)) {
+          visited[dofs[i]] = true;
+          const Point<2>& p = support_points[dofs[i]];
+          nodes.push_back({{p[0], p[1]}, {u(dofs[i]), u(dofs[j])}});
+          break;
+        }
+    }
+  }
+  return nodes;
 }
 
 void ElastoplasticSolver::write_vtu(const std::filesystem::path& path, bool last_iterate) const {

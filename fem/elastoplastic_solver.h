@@ -47,11 +47,25 @@ struct LoadPathResult {
 };
 
 // A rigid strip on the ground between x_min and x_max, pushed vertically
-// by LoadState::settlement; rough: no horizontal slip either.
+// by LoadState::settlement; rough: no horizontal slip either. The footing
+// nodes are free while gravity (and the surcharge) are applied and held
+// from the first settlement increment on.
 struct FootingBoundary {
   double x_min = 0.0, x_max = 0.0;  // m
   bool rough = true;
-  double surcharge = 0.0;  // Pa, on the ground outside [x_min, x_max]
+  // Pa, on the whole ground, the strip included: the footing starts from
+  // the same vertical stress as its surroundings (a strip left unloaded
+  // beside a surcharge on cohesionless soil would heave), and its gross
+  // pressure is surcharge + footing_force() / (x_max − x_min).
+  double surcharge = 0.0;
+};
+
+// One pass of local refinement: every cell whose centre lies within
+// `radius` of the segment a–b is split into four (hanging nodes are
+// constrained, deal.II step-6).
+struct RefinementZone {
+  core::Point a, b;
+  double radius = 0.0;  // m
 };
 
 // Committed state of one quadrature point (case coordinates).
@@ -71,6 +85,8 @@ struct ElastoplasticSetup {
   double strength_factor = 1.0;                    // F: c / F, atan(tan φ / F)
   std::optional<FootingBoundary> footing;
   std::vector<core::Point> side_points;            // extra mesh vertices on the sides
+  double body_force_scale = 1.0;                   // 0: weightless soil (footing factors N_c, N_q)
+  std::vector<RefinementZone> refinements;         // applied in order after meshing
 };
 
 class ElastoplasticSolver {
@@ -102,9 +118,18 @@ class ElastoplasticSolver {
   // Displacement (m) at a point of the section (committed state).
   core::Point displacement_at(const core::Point& point) const;
   // Vertical force per metre (N/m, positive pushing down) the footing
-  // exerts on the soil, from the reactions of its prescribed DoFs.
+  // exerts on the soil beyond the surcharge, from the reactions of its
+  // prescribed DoFs (committed state).
   double footing_force() const;
   std::vector<QuadraturePointState> quadrature_states(bool last_iterate = false) const;
+  // Position and displacement of every node: the committed displacement,
+  // or (failed_increment) the last Newton iterate minus the committed one —
+  // the motion of the increment that found no equilibrium.
+  struct NodalDisplacement {
+    core::Point point;
+    core::Point displacement;
+  };
+  std::vector<NodalDisplacement> nodal_displacements(bool failed_increment = false) const;
   // displacement (vector), equivalent plastic strain and return zone per
   // cell, layer: VTU for ParaView, written atomically.
   void write_vtu(const std::filesystem::path& path, bool last_iterate = false) const;

@@ -69,14 +69,13 @@ class TrialRunner {
     return trial;
   }
 
-  // The plastic strain increment of the failed increment (last iterate
-  // minus committed), the field whose ridge is the slip surface.
-  std::vector<FieldSample> failure_increment() const {
-    const auto committed = solver_->quadrature_states(false);
-    const auto last = solver_->quadrature_states(true);
-    std::vector<FieldSample> samples(last.size());
-    for (std::size_t i = 0; i < last.size(); ++i)
-      samples[i] = {last[i].point, last[i].equivalent_plastic_strain - committed[i].equivalent_plastic_strain};
+  // The nodal displacement increment of the failed increment (last
+  // iterate minus committed): the mechanism whose moving mass the slip
+  // surface bounds (fem/slip_line.h, extract_sliding_boundary).
+  std::vector<FieldSample> failure_motion() const {
+    std::vector<FieldSample> samples;
+    for (const auto& node : solver_->nodal_displacements(true))
+      samples.push_back({node.point, std::hypot(node.displacement.x, node.displacement.y)});
     return samples;
   }
 
@@ -135,7 +134,7 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
     if (!trial.stable && (failing == 0.0 || factor < failing)) {
       failing = factor;
       lowest_failing = trial;
-      failure_field = runner.failure_increment();
+      failure_field = runner.failure_motion();
       if (options.vtu_folder) runner.solver().write_vtu(*options.vtu_folder / "srm_failure.vtu", true);
     }
     result.trials.push_back(trial);
@@ -182,7 +181,7 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
             "srm.fem.max_iterations, newton_tolerance and the mesh)";
     result.warnings.push_back(note.str());
   }
-  result.slip_line = extract_slip_line(study_case.section, failure_field);
+  result.slip_line = extract_sliding_boundary(study_case.section, failure_field);
   result.elapsed_s = seconds_since(start);
   return result;
 }

@@ -41,7 +41,7 @@ struct SrmResult {
   std::vector<SrmTrial> trials;  // in the order run
   double displacement_jump = 0.0;  // crest displacement, highest stable / lowest stable trial
   core::Point crest;               // where the crest displacement is taken
-  std::vector<core::Point> slip_line;  // ridge of the plastic strain increment at failure
+  std::vector<core::Point> slip_line;  // lower boundary of the mass moving at failure (fem/slip_line.h)
   std::size_t n_cells = 0, n_dofs = 0;
   double elapsed_s = 0.0;
   std::vector<std::string> warnings;

@@ -1,0 +1,174 @@
+#include "app/footing_command.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "app/figures.h"
+#include "app/section_json.h"
+#include "core/output.h"
+#include "coupling/pore_pressure_source.h"
+#include "fem/elastoplastic_session.h"
+#include "fem/strip_footing.h"
+
+namespace slopelab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kilo = 1e3;
+
+std::string curve_csv(const fem::FootingResult& result, double width) {
+  core::CsvTable table({"settlement_m", "settlement_over_width", "pressure_kPa", "newton_iterations", "cutbacks"});
+  for (const fem::FootingCurvePoint& point : result.curve)
+    table.add_row(std::vector<double>{point.settlement, point.settlement / width, point.pressure / kilo,
+                                      static_cast<double>(point.iterations), static_cast<double>(point.cutbacks)});
+  return table.str();
+}
+
+// q_u over the classical normalisations, for the soil at the founding level
+// (reported where the denominator is not zero): q_u / c (N_c; 2 + π for
+// φ = 0), q_u / q (N_q, weightless), 2 q_u / (γ B) (N_γ, no c, no q).
+nlohmann::json normalised(const core::Case& study_case, const fem::FootingResult& result) {
+  const core::Section& section = study_case.section;
+  const double x_middle = 0.5 * (result.footing_x_min + result.footing_x_max);
+  const auto layer = section.layer_at({x_middle, section.surface_elevation(x_middle) - 1e-6});
+  nlohmann::json values = nlohmann::json::object();
+  if (!layer) return values;
+  const core::Material& material = section.layer_material(*layer);
+  const double q_u = result.bearing_capacity.q_u;
+  const double cohesion = material.cohesion.value_or(0.0);
+  if (cohesion > 0.0) values["q_u_over_cohesion"] = q_u / cohesion;
+  if (result.surcharge > 0.0) values["q_u_over_surcharge"] = q_u / result.surcharge;
+  if (!study_case.footing->weightless)
+    values["q_u_over_half_unit_weight_width"] = q_u / (0.5 * material.unit_weight * study_case.footing->width);
+  return values;
+}
+
+nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResult& result) {
+  const core::FootingSettings& settings = *study_case.footing;
+  const fem::BearingCapacityReading& reading = result.bearing_capacity;
+  nlohmann::json curve = nlohmann::json::array();
+  for (const fem::FootingCurvePoint& point : result.curve)
+    curve.push_back({{"settlement", point.settlement}, {"pressure_kPa", point.pressure / kilo}});
+  nlohmann::json footing{
+      {"solver", "fem"},
+      {"q_u_kPa", reading.q_u / kilo},
+      {"q_u_settlement", reading.settlement},
+      {"criterion", reading.criterion},
+      {"criterion_requested", settings.criterion},
+      {"criterion_explanation", reading.explanation},
+      {"normalised", normalised(study_case, result)},
+      {"width", settings.width},
+      {"depth", settings.depth},
+      {"interface", settings.rough ? "rough" : "smooth"},
+      {"weightless", settings.weightless},
+      {"surcharge_kPa", result.surcharge / kilo},
+      {"model_footing", nlohmann::json::array({result.footing_x_min, result.footing_x_max})},
+      {"half_model", result.half_model},
+      {"symmetry",
+       result.half_model ? "symmetric half: the footing's centre on the left side of the section (rollers there)"
+                         : "full footing"},
+      {"pressure",
+       "gross average pressure under the footing: surcharge + vertical reaction of the footing nodes / footing "
+       "width in the model"},
+      {"final_settlement", settings.settlement},
+      {"reached_final_settlement", result.reached_final_settlement},
+      {"model", settings.fem.model},
+      {"degree", settings.fem.degree},
+      {"mesh_size", settings.fem.mesh_size},
+      {"refinement_levels", settings.refinement_levels},
+      {"n_cells", result.n_cells},
+      {"n_dofs", result.n_dofs},
+      {"newton_iterations", result.newton_iterations},
+      {"curve", curve},
+      {"warnings", result.warnings},
+      {"elapsed_s", result.elapsed_s}};
+  if (!result.stop_reason.empty()) footing["stop_reason"] = result.stop_reason;
+  return footing;
+}
+
+// Every layer needs E, ν, c, φ: reported before any work.
+void check_materials(const core::Case& study_case) {
+  std::vector<std::string> missing;
+  for (std::size_t layer = 0; layer < study_case.section.n_layers(); ++layer) {
+    const core::Material& material = study_case.section.layer_material(layer);
+    for (const auto& [name, present] : {std::pair{"cohesion", material.cohesion.has_value()},
+                                        std::pair{"friction_angle", material.friction_angle.has_value()},
+                                        std::pair{"youngs_modulus", material.youngs_modulus.has_value()},
+                                        std::pair{"poisson_ratio", material.poisson_ratio.has_value()}})
+      if (!present)
+        missing.push_back(study_case.path + ":" + std::to_string(std::max(1, material.source_line)) +
+                          ":1: materials." + name + ": missing key for material '" + material.name +
+                          "', needed by `slopelab footing --solver fem`");
+  }
+  if (!missing.empty()) throw core::CaseError(missing);
+}
+
+int run_footing(const RunOptions& options, const std::string& solver) {
+  const core::Case study_case = core::read_case(options.case_path);
+  if (!study_case.footing)
+    throw core::CaseError({study_case.path +
+                           ":1:1: footing: missing required table for `slopelab footing` (expected a [footing] table)"});
+  if (solver != "fem")
+    throw core::CaseError({study_case.path + ":" + std::to_string(std::max(1, study_case.footing->source_line)) +
+                           ":1: footing: --solver " + solver +
+                           " is not available here (expected --solver fem; the SPH footing is issue 7's SPH part)"});
+  check_materials(study_case);
+  const fem::ElastoplasticSession session;
+  const fs::path folder = output_folder(options);
+  const bool progress = !options.quiet && !options.json;
+  const nlohmann::json summary = run_fem_footing(study_case, folder, progress, true);
+  const nlohmann::json& footing = summary["footing"];
+  if (options.json) {
+    std::cout << nlohmann::json{{"footing", footing}}.dump(2) << "\n";
+  } else if (!options.quiet) {
+    std::cout << (study_case.title.empty() ? study_case.path : study_case.title) << "\n"
+              << std::fixed << std::setprecision(2) << "  q_u " << footing["q_u_kPa"].get<double>() << " kPa ("
+              << footing["criterion"].get<std::string>() << ": " << footing["criterion_explanation"].get<std::string>()
+              << ")\n";
+    for (const auto& [name, value] : footing["normalised"].items())
+      std::cout << "  " << name << " " << std::setprecision(3) << value.get<double>() << "\n";
+    for (const auto& warning : footing["warnings"]) std::cout << "  warning: " << warning.get<std::string>() << "\n";
+    std::cout << std::defaultfloat << "Results in " << folder.string()
+              << "/ (summary.json, footing_curve.csv, footing_final.vtu, footing.png)\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+nlohmann::json run_fem_footing(const core::Case& study_case, const fs::path& folder, bool progress, bool figure) {
+  fs::create_directories(folder);
+  const auto water = coupling::make_pore_pressure_field(study_case);
+  fem::FootingOptions footing_options;
+  footing_options.vtu_path = folder / "footing_final.vtu";
+  footing_options.progress = progress;
+  const fem::FootingResult result = fem::run_strip_footing(study_case, *water, footing_options);
+  nlohmann::json summary = core::summary_header("footing", study_case.path, study_case.title, study_case.input_json);
+  summary["footing"] = footing_json(study_case, result);
+  summary["section"] = section_json(study_case);
+  core::write_file_atomically(folder / "footing_curve.csv", curve_csv(result, study_case.footing->width));
+  core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+  if (figure) draw_figure("plot_footing.py", folder, !progress);
+  return summary;
+}
+
+void register_footing_command(CLI::App& app, RunOptions& options, std::function<int(RunOptions&)>& run) {
+  CLI::App* command =
+      app.add_subcommand("footing", "Strip-footing bearing capacity: FE elasto-plastic (--solver fem)");
+  command->add_option("case", options.case_path, "Case file (TOML, schema v1)")->required();
+  auto solver = std::make_shared<std::string>("fem");
+  command->add_option_function<std::string>(
+             "--solver", [solver](const std::string& value) { *solver = value; }, "fem (FE elasto-plastic)")
+      ->check(CLI::IsMember({"fem", "sph"}));
+  command->add_option("-o,--output", options.output_dir, "Result folder (default results/<case name>)");
+  command->add_flag("--json", options.json, "Print the summary as JSON on stdout");
+  command->add_flag("-q,--quiet", options.quiet, "No progress or notes on the terminal");
+  command->callback([&run, solver] { run = [solver](RunOptions& opts) { return run_footing(opts, *solver); }; });
+}
+
+}  // namespace slopelab::app

@@ -1,0 +1,27 @@
+#pragma once
+// `slopelab footing case.toml --solver fem [-o DIR] [--json] [-q]`: bearing
+// capacity of a rigid strip footing by the FE elasto-plastic solver
+// (fem/strip_footing.h). Writes summary.json, footing_curve.csv
+// (load-settlement curve), footing_final.vtu and footing.png.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+
+#include "app/run_options.h"
+#include "core/case.h"
+
+namespace slopelab::app {
+
+// Adds the `footing` subcommand (with its --solver option) to `app`; when it
+// is chosen, `run` is set to run it with `options`.
+void register_footing_command(CLI::App& app, RunOptions& options, std::function<int(RunOptions&)>& run);
+
+// Runs the FE footing analysis of `study_case` and writes its result files
+// into `folder` (the figure only when `figure`); returns the summary. MPI
+// must be initialised (fem::ElastoplasticSession or fem::MpiSession).
+nlohmann::json run_fem_footing(const core::Case& study_case, const std::filesystem::path& folder, bool progress,
+                               bool figure);
+
+}  // namespace slopelab::app

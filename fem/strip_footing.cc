@@ -1,0 +1,218 @@
+#include "fem/strip_footing.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "fem/elastoplastic_solver.h"
+
+namespace slopelab::fem {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The pressure at settlement s on the piecewise-linear curve (the last one
+// when the curve stops before s).
+double pressure_at(const std::vector<FootingCurvePoint>& curve, double settlement) {
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    if (curve[i].settlement >= settlement) {
+      const FootingCurvePoint& a = curve[i - 1];
+      const FootingCurvePoint& b = curve[i];
+      const double t = (settlement - a.settlement) / (b.settlement - a.settlement);
+      return a.pressure + t * (b.pressure - a.pressure);
+    }
+  }
+  return curve.back().pressure;
+}
+
+std::string format(double value, int precision = 4) {
+  std::ostringstream out;
+  out << std::setprecision(precision) << value;
+  return out.str();
+}
+
+// "case.toml:LINE:1: footing.KEY: what" for problems only the section reveals.
+core::CaseError footing_error(const core::Case& study_case, const std::string& key, const std::string& what) {
+  return core::CaseError({study_case.path + ":" + std::to_string(std::max(1, study_case.footing->source_line)) +
+                          ":1: footing." + key + ": " + what});
+}
+
+bool is_surface_vertex(const core::Section& section, double x, double tolerance) {
+  for (const core::Point& vertex : section.surface().vertices())
+    if (std::abs(vertex.x - x) <= tolerance) return true;
+  return false;
+}
+
+}  // namespace
+
+BearingCapacityReading read_bearing_capacity(const std::vector<FootingCurvePoint>& curve, double width,
+                                             const std::string& criterion, double settlement_ratio) {
+  if (curve.size() < 2) throw std::invalid_argument("a load-settlement curve needs at least two points");
+  BearingCapacityReading reading;
+  const double ratio_settlement = settlement_ratio * width;
+  const FootingCurvePoint& last = curve.back();
+  const auto at_ratio = [&] {
+    reading.criterion = "settlement-ratio";
+    if (last.settlement + 1e-12 * width < ratio_settlement) {
+      reading.criterion = "end of curve";
+      reading.q_u = last.pressure;
+      reading.settlement = last.settlement;
+      reading.explanation = "the curve stops at s = " + format(last.settlement) + " m, before s = " +
+                            format(settlement_ratio) + " B; q_u is its last pressure";
+      return reading;
+    }
+    reading.q_u = pressure_at(curve, ratio_settlement);
+    reading.settlement = ratio_settlement;
+    reading.explanation = "pressure at settlement " + format(settlement_ratio) + " B = " +
+                          format(ratio_settlement) + " m";
+    return reading;
+  };
+  if (criterion == "settlement-ratio") return at_ratio();
+  if (criterion != "peak-or-plateau") throw std::invalid_argument("unknown q_u criterion '" + criterion + "'");
+
+  // Peak: a maximum followed by a fall of more than 1 % (softening from
+  // the loss of contact or a mechanism that unloads).
+  const auto peak = std::max_element(curve.begin(), curve.end(),
+                                     [](const auto& a, const auto& b) { return a.pressure < b.pressure; });
+  if (peak != curve.end() - 1 && last.pressure < 0.99 * peak->pressure) {
+    reading.criterion = "peak";
+    reading.q_u = peak->pressure;
+    reading.settlement = peak->settlement;
+    reading.explanation = "peak of the curve at s = " + format(peak->settlement) + " m (the pressure then falls by " +
+                          format(100.0 * (1.0 - last.pressure / peak->pressure), 3) + " %)";
+    return reading;
+  }
+  // Plateau: growth of less than 1 % over the last 10 % of the settlement.
+  const double start = curve.front().settlement;
+  const double earlier = pressure_at(curve, last.settlement - 0.1 * (last.settlement - start));
+  if (last.pressure > 0.0 && last.pressure - earlier < 0.01 * last.pressure) {
+    reading.criterion = "plateau";
+    reading.q_u = last.pressure;
+    reading.settlement = last.settlement;
+    reading.explanation = "the pressure grows by " + format(100.0 * (last.pressure - earlier) / last.pressure, 3) +
+                          " % over the last 10 % of the settlement (< 1 %)";
+    return reading;
+  }
+  return at_ratio();
+}
+
+FootingResult run_strip_footing(const core::Case& study_case, const core::PorePressureField& water,
+                                const FootingOptions& options) {
+  const auto start = Clock::now();
+  const core::FootingSettings& settings = *study_case.footing;
+  const core::Section& section = study_case.section;
+  const double width = settings.width;
+  FootingResult result;
+
+  // Where the footing lies in the model.
+  const double tolerance = 1e-6 * std::max(1.0, section.x_max() - section.x_min());
+  result.half_model = !settings.centre_x.has_value();
+  if (result.half_model) {
+    result.footing_x_min = section.x_min();
+    result.footing_x_max = section.x_min() + 0.5 * width;
+  } else {
+    result.footing_x_min = *settings.centre_x - 0.5 * width;
+    result.footing_x_max = *settings.centre_x + 0.5 * width;
+  }
+  if (result.footing_x_min < section.x_min() - tolerance || result.footing_x_max > section.x_max() + tolerance)
+    throw footing_error(study_case, result.half_model ? "width" : "centre_x",
+                        "the footing [" + format(result.footing_x_min) + ", " + format(result.footing_x_max) +
+                            "] m does not lie on the section [" + format(section.x_min()) + ", " +
+                            format(section.x_max()) + "] m (expected it inside geometry.surface)");
+  // The footing edges must be mesh nodes, or the loaded width is not B:
+  // the ground's vertices always are.
+  for (const double edge : {result.footing_x_min, result.footing_x_max})
+    if (!is_surface_vertex(section, edge, tolerance))
+      throw footing_error(study_case, result.half_model ? "width" : "centre_x",
+                          "the footing edge x = " + format(edge) +
+                              " m is not a vertex of geometry.surface (expected a surface point there, so that the "
+                              "mesh has a node at the edge)");
+
+  // The founding level's soil gives γ D.
+  const double x_middle = 0.5 * (result.footing_x_min + result.footing_x_max);
+  const core::Point below{x_middle, section.surface_elevation(x_middle) - 1e-6};
+  const auto layer = section.layer_at(below);
+  const double unit_weight = layer ? section.layer_material(*layer).unit_weight : 0.0;
+  result.surcharge = settings.surcharge + unit_weight * settings.depth;
+
+  ElastoplasticSetup setup;
+  setup.settings = settings.fem;
+  setup.water = &water;
+  setup.water_unit_weight = study_case.water.unit_weight;
+  setup.body_force_scale = settings.weightless ? 0.0 : 1.0;
+  setup.footing = FootingBoundary{result.footing_x_min, result.footing_x_max, settings.rough, result.surcharge};
+  // Refinement: the footing's neighbourhood, then ever closer to the edges
+  // (the pressure under a rigid footing is singular there).
+  const double y_min = section.surface_elevation(result.footing_x_min);
+  const double y_max = section.surface_elevation(result.footing_x_max);
+  std::vector<core::Point> edges{{result.footing_x_max, y_max}};
+  if (!result.half_model) edges.push_back({result.footing_x_min, y_min});
+  for (int level = 1; level <= settings.refinement_levels; ++level) {
+    if (level == 1) {
+      setup.refinements.push_back({{result.footing_x_min, y_min}, {result.footing_x_max, y_max}, width});
+      continue;
+    }
+    for (const core::Point& edge : edges)
+      setup.refinements.push_back({edge, edge, width / std::pow(2.0, level - 1)});
+  }
+  ElastoplasticSolver solver(section, setup);
+  result.n_cells = solver.n_cells();
+  result.n_dofs = solver.n_dofs();
+  if (options.progress)
+    std::cout << "  FE strip footing: B = " << width << " m" << (result.half_model ? " (half model)" : "") << ", "
+              << (settings.rough ? "rough" : "smooth") << ", " << result.n_cells << " cells, " << result.n_dofs
+              << " DOFs, " << settings.fem.model << ", degree " << settings.fem.degree << "\n";
+
+  // Gravity and surcharge, the footing nodes free.
+  const LoadPathResult gravity = solver.advance({1.0, 0.0}, settings.fem.load_steps);
+  result.newton_iterations += gravity.n_iterations;
+  if (!gravity.converged)
+    throw std::runtime_error("strip footing: no equilibrium under gravity and the surcharge before the footing "
+                             "was pushed: " + gravity.failure);
+
+  // Settlement steps; the model's footing carries model_width of B.
+  const double model_width = result.footing_x_max - result.footing_x_min;
+  result.curve.push_back({0.0, result.surcharge, gravity.n_iterations, gravity.n_cutbacks});
+  for (int step = 1; step <= settings.steps; ++step) {
+    const double settlement = settings.settlement * step / settings.steps;
+    const LoadPathResult path = solver.advance({1.0, settlement}, 1);
+    result.newton_iterations += path.n_iterations;
+    if (!path.converged) {
+      result.stop_reason = path.failure;
+      break;
+    }
+    const double pressure = result.surcharge + solver.footing_force() / model_width;
+    result.curve.push_back({settlement, pressure, path.n_iterations, path.n_cutbacks});
+    if (options.progress)
+      std::cout << "  s = " << std::fixed << std::setprecision(4) << settlement << " m  q = " << std::setprecision(2)
+                << pressure / 1e3 << " kPa  " << path.n_iterations << " iterations, " << path.n_cutbacks
+                << " cut-backs\n"
+                << std::defaultfloat;
+    if (options.progress && path.n_cutbacks > 0) {
+      // Where Newton struggled: the residuals of each attempted increment.
+      for (const IncrementLog& attempt : path.increments) {
+        std::cout << "    " << (attempt.converged ? "converged" : "cut back ") << ", relative residual:";
+        for (double r : attempt.residual_history) std::cout << " " << std::setprecision(2) << r;
+        std::cout << std::defaultfloat << "\n";
+      }
+    }
+  }
+  result.reached_final_settlement = result.stop_reason.empty();
+  if (!result.reached_final_settlement)
+    result.warnings.push_back("the solver found no equilibrium beyond s = " + format(result.curve.back().settlement) +
+                              " m (" + result.stop_reason + "); the curve ends there");
+  if (result.curve.size() < 2)
+    throw std::runtime_error("strip footing: not one settlement step converged: " + result.stop_reason);
+  result.bearing_capacity =
+      read_bearing_capacity(result.curve, width, settings.criterion, settings.settlement_ratio);
+  if (options.vtu_path) solver.write_vtu(*options.vtu_path, false);
+  result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace slopelab::fem

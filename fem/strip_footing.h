@@ -1,0 +1,79 @@
+#pragma once
+// Bearing capacity of a rigid strip footing by the FE elasto-plastic solver
+// (issue 7): the footing of width B on the ground (founding depth D: the
+// soil above is the surcharge γD beside it) is pushed down by prescribed
+// vertical displacement of its nodes — rough: their horizontal displacement
+// is held too, smooth: free — after gravity and the surcharge have been
+// applied. Its gross bearing pressure at each settlement is the surcharge
+// plus the vertical reaction of the footing nodes over the footing width
+// (fem/elastoplastic_solver.h, FootingBoundary). q_u is read from the
+// load–settlement curve by a stated criterion (read_bearing_capacity).
+//
+// Without footing.centre_x the section is the symmetric half: the footing's
+// centre lies on the left side of the section, whose rollers (u_x = 0) are
+// the symmetry condition of a vertical load on a symmetric section, and the
+// model carries B/2 of the footing.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/case.h"
+#include "core/pore_pressure_field.h"
+
+namespace slopelab::fem {
+
+struct FootingCurvePoint {
+  double settlement = 0.0;  // m
+  double pressure = 0.0;    // Pa, gross average pressure under the footing
+  int iterations = 0;       // Newton iterations of this settlement step
+  int cutbacks = 0;
+};
+
+// How q_u was read from the curve.
+struct BearingCapacityReading {
+  double q_u = 0.0;               // Pa
+  double settlement = 0.0;        // m, where it was read
+  std::string criterion;          // "peak", "plateau", "settlement-ratio", "end of curve"
+  std::string explanation;        // one sentence for the summary
+};
+
+// Reads q_u from a load–settlement curve (settlement increasing from the
+// first point):
+//  * "peak-or-plateau": the peak when the pressure falls after its maximum
+//    by more than 1 % of it; else the plateau when the pressure grows by
+//    less than 1 % over the last 10 % of the settlement (q_u = the last
+//    pressure); else the pressure at settlement_ratio · B (linear
+//    interpolation), or the last pressure when the curve stops before it;
+//  * "settlement-ratio": the pressure at settlement_ratio · B.
+// Throws std::invalid_argument for a curve of fewer than two points.
+BearingCapacityReading read_bearing_capacity(const std::vector<FootingCurvePoint>& curve, double width,
+                                             const std::string& criterion, double settlement_ratio);
+
+struct FootingResult {
+  std::vector<FootingCurvePoint> curve;  // from the state after gravity (s = 0)
+  BearingCapacityReading bearing_capacity;
+  bool half_model = true;
+  double footing_x_min = 0.0, footing_x_max = 0.0;  // m, in the model
+  double surcharge = 0.0;                           // Pa, footing.surcharge + γ D
+  bool reached_final_settlement = false;
+  std::string stop_reason;  // when it did not
+  std::size_t n_cells = 0, n_dofs = 0;
+  int newton_iterations = 0;  // gravity and settlement together
+  double elapsed_s = 0.0;
+  std::vector<std::string> warnings;
+};
+
+struct FootingOptions {
+  std::optional<std::filesystem::path> vtu_path;  // the final state (footing_final.vtu)
+  bool progress = false;                          // one line per settlement step
+};
+
+// The case's [footing] (with [footing.fem]) on its section with `water`.
+// A footing edge off the ground's vertices or outside the section is a
+// core::CaseError (exit status 2); no equilibrium under gravity is
+// std::runtime_error.
+FootingResult run_strip_footing(const core::Case& study_case, const core::PorePressureField& water,
+                                const FootingOptions& options);
+
+}  // namespace slopelab::fem

@@ -1,0 +1,117 @@
+// Rigid strip footing (fem/strip_footing.h): the q_u criteria on curves of
+// known shape, and the CI version of the undrained verification case
+// (benchmarks/verification/footing-prandtl-undrained, which runs the finer
+// mesh in the full suite) against Prandtl's q_u = (2 + π) c_u.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/case.h"
+#include "core/dry.h"
+#include "fem/elastoplastic_session.h"
+#include "fem/strip_footing.h"
+
+using namespace slopelab;
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// q(s) = q_ult s / (a + s): a hyperbola (Kondner 1963) that never plateaus
+// within the range, sampled at n points up to s_max.
+std::vector<fem::FootingCurvePoint> hyperbola(double q_ult, double a, double s_max, int n) {
+  std::vector<fem::FootingCurvePoint> curve;
+  for (int i = 0; i <= n; ++i) {
+    const double s = s_max * i / n;
+    curve.push_back({s, q_ult * s / (a + s)});
+  }
+  return curve;
+}
+
+core::Case coarse_undrained_footing() {
+  core::Case study_case = core::read_case(std::string(SLOPELAB_SOURCE_DIR) +
+                                          "/benchmarks/verification/footing-prandtl-undrained/case.toml");
+  // 2 972 DOFs: triangles of 2 m, three refinements towards the edge,
+  // reduced integration (no locking under the isochoric Tresca flow); the
+  // plateau is reached by s = 0.025 B (E / c_u = 1000).
+  study_case.footing->fem.mesh_size = 2.0;
+  study_case.footing->fem.integration = "reduced";
+  study_case.footing->refinement_levels = 3;
+  study_case.footing->steps = 24;
+  study_case.footing->settlement = 0.06;
+  study_case.footing->settlement_ratio = 0.03;
+  return study_case;
+}
+
+}  // namespace
+
+TEST(BearingCapacityCriterion, PeakWhenThePressureFallsAfterIt) {
+  std::vector<fem::FootingCurvePoint> curve{{0.0, 0.0}, {0.1, 50.0}, {0.2, 100.0}, {0.3, 90.0}, {0.4, 80.0}};
+  const fem::BearingCapacityReading reading = fem::read_bearing_capacity(curve, 2.0, "peak-or-plateau", 0.1);
+  EXPECT_EQ(reading.criterion, "peak");
+  EXPECT_DOUBLE_EQ(reading.q_u, 100.0);
+  EXPECT_DOUBLE_EQ(reading.settlement, 0.2);
+}
+
+TEST(BearingCapacityCriterion, PlateauWhenTheLastTenthGrowsLessThanOnePercent) {
+  // Hyperbola with a = 0.001 over s ≤ 0.4: over the last 10 % the pressure
+  // grows by q_ult a (1/(a + 0.36) − 1/(a + 0.4)) ≈ 0.03 % of it.
+  const auto curve = hyperbola(500.0, 0.001, 0.4, 40);
+  const fem::BearingCapacityReading reading = fem::read_bearing_capacity(curve, 2.0, "peak-or-plateau", 0.1);
+  EXPECT_EQ(reading.criterion, "plateau");
+  EXPECT_NEAR(reading.q_u, 500.0 * 0.4 / 0.401, 1e-9);
+}
+
+TEST(BearingCapacityCriterion, SettlementRatioWhenStillRising) {
+  // a = 0.2: still rising by ~5 % over the last tenth; q at s = 0.1 B = 0.2
+  // m on the piecewise-linear samples (the samples include s = 0.2).
+  const auto curve = hyperbola(500.0, 0.2, 0.4, 40);
+  const fem::BearingCapacityReading reading = fem::read_bearing_capacity(curve, 2.0, "peak-or-plateau", 0.1);
+  EXPECT_EQ(reading.criterion, "settlement-ratio");
+  EXPECT_NEAR(reading.q_u, 250.0, 1e-9);
+  EXPECT_DOUBLE_EQ(reading.settlement, 0.2);
+  const fem::BearingCapacityReading forced = fem::read_bearing_capacity(
+      hyperbola(500.0, 0.001, 0.4, 40), 2.0, "settlement-ratio", 0.1);
+  EXPECT_NEAR(forced.q_u, 500.0 * 0.2 / 0.201, 1e-9);
+}
+
+TEST(BearingCapacityCriterion, EndOfCurveWhenItStopsEarly) {
+  const auto curve = hyperbola(500.0, 0.2, 0.1, 10);
+  const fem::BearingCapacityReading reading = fem::read_bearing_capacity(curve, 2.0, "settlement-ratio", 0.1);
+  EXPECT_EQ(reading.criterion, "end of curve");
+  EXPECT_DOUBLE_EQ(reading.q_u, curve.back().pressure);
+  EXPECT_THROW(fem::read_bearing_capacity({{0.0, 0.0}}, 2.0, "peak-or-plateau", 0.1), std::invalid_argument);
+}
+
+TEST(StripFooting, UndrainedRoughFootingOnACoarseMeshNearPrandtl) {
+  const fem::ElastoplasticSession session;
+  const core::Case study_case = coarse_undrained_footing();
+  const core::Dry dry;
+  const fem::FootingResult result = fem::run_strip_footing(study_case, dry, {});
+  const double cohesion = 100e3;
+  EXPECT_TRUE(result.half_model);
+  EXPECT_TRUE(result.reached_final_settlement) << result.stop_reason;
+  // The curve starts at the surcharge (none) and rises monotonically.
+  EXPECT_DOUBLE_EQ(result.curve.front().pressure, 0.0);
+  for (std::size_t i = 1; i < result.curve.size(); ++i)
+    EXPECT_GE(result.curve[i].pressure, result.curve[i - 1].pressure * (1.0 - 1e-3)) << i;
+  // Coarse mesh: within 5 % of 2 + π (measured +2.9 %; the verification
+  // mesh: 3 %), read on the plateau.
+  EXPECT_EQ(result.bearing_capacity.criterion, "plateau") << result.bearing_capacity.explanation;
+  EXPECT_NEAR(result.bearing_capacity.q_u / cohesion, 2.0 + pi, 0.05 * (2.0 + pi))
+      << result.bearing_capacity.criterion << ": " << result.bearing_capacity.explanation;
+}
+
+TEST(StripFooting, FootingEdgeOffTheSurfaceVerticesIsACaseError) {
+  core::Case study_case = coarse_undrained_footing();
+  study_case.footing->width = 2.5;  // edge at x = 1.25: no vertex there
+  const core::Dry dry;
+  try {
+    fem::run_strip_footing(study_case, dry, {});
+    FAIL() << "expected a CaseError";
+  } catch (const core::CaseError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("footing.width"), std::string::npos) << message;
+    EXPECT_NE(message.find("not a vertex of geometry.surface"), std::string::npos) << message;
+  }
+}
