@@ -1,9 +1,12 @@
 #include "app/seepage_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
+#include "app/figures.h"
 #include "app/section_json.h"
 #include "core/case.h"
 #include "core/output.h"
@@ -21,7 +24,11 @@ void print_results(const fem::SeepageAnalysisResult& result, const core::Case& s
   std::cout << "  " << (result.steady ? "steady" : "transient") << ", " << result.n_cells << " cells, "
             << result.n_dofs << " DOFs (degree " << result.degree << ")";
   if (!result.steady) std::cout << ", " << result.n_steps << " steps to t = " << result.end_time << " s";
-  std::cout << ", " << result.n_nonlinear_iterations << " iterations in " << result.elapsed_s << " s\n";
+  std::cout << ", " << result.n_nonlinear_iterations << " iterations in " << result.elapsed_s << " s ("
+            << result.linear_solver << " linear solves";
+  if (result.n_amg_builds > 0)
+    std::cout << ", " << result.n_cg_iterations << " CG iterations, " << result.n_amg_builds << " AMG set-ups";
+  std::cout << ")\n";
   std::cout << "  pressure head " << result.min_pressure_head << " to " << result.max_pressure_head << " m\n";
   for (std::size_t entry = 0; entry < result.boundary_inflow.size(); ++entry)
     std::cout << "  boundary " << entry << " (line " << study_case.seepage->boundaries[entry].source_line
@@ -30,6 +37,53 @@ void print_results(const fem::SeepageAnalysisResult& result, const core::Case& s
     std::cout << "  cumulative mass-balance error " << result.balance.back().cumulative_relative_error << "\n";
   if (result.failure) std::cout << "  FAILED: " << *result.failure << "\n";
   std::cout << "Results in " << folder << "/ (summary.json, mass_balance.csv, seepage.pvd)\n";
+}
+
+// The fields of up to four output times (first, last and two between)
+// sampled on a regular grid over the section, for scripts/plot_seepage.py:
+// pore pressure (kPa) and degree of saturation θ/θs, null above the ground.
+nlohmann::json seepage_grid_json(const fem::SeepageAnalysisResult& result, const core::Case& study_case) {
+  const core::Section& section = study_case.section;
+  double y_max = section.base();
+  for (const core::Point& vertex : section.surface().vertices()) y_max = std::max(y_max, vertex.y);
+  const double width = section.x_max() - section.x_min(), height = y_max - section.base();
+  const int nx = 160;
+  const int ny = std::clamp(static_cast<int>(std::lround(nx * height / width)), 20, 160);
+  std::vector<std::shared_ptr<const fem::SoilWaterModel>> models;
+  for (std::size_t layer = 0; layer < section.n_layers(); ++layer)
+    models.push_back(fem::make_soil_water_model(section.layer_material(layer).hydraulic("seepage").soil_water));
+  std::vector<std::size_t> chosen;
+  const std::size_t n = result.output_times.size();
+  for (std::size_t k : {std::size_t{0}, n / 3, (2 * n) / 3, n - 1})
+    if (n > 0 && (chosen.empty() || k > chosen.back())) chosen.push_back(k);
+  nlohmann::json grid;
+  for (int i = 0; i < nx; ++i) grid["x"].push_back(section.x_min() + width * (i + 0.5) / nx);
+  for (int j = 0; j < ny; ++j) grid["y"].push_back(section.base() + height * (j + 0.5) / ny);
+  for (std::size_t k : chosen) {
+    const double time = result.output_times[k];
+    nlohmann::json pressure = nlohmann::json::array(), saturation = nlohmann::json::array();
+    for (int j = 0; j < ny; ++j) {
+      nlohmann::json pressure_row = nlohmann::json::array(), saturation_row = nlohmann::json::array();
+      for (int i = 0; i < nx; ++i) {
+        const core::Point point{grid["x"][i].get<double>(), grid["y"][j].get<double>()};
+        const auto layer = section.layer_at(point);
+        const double psi = layer ? result.field->pressure_head(point, time) : NAN;
+        if (!std::isfinite(psi)) {
+          pressure_row.push_back(nullptr);
+          saturation_row.push_back(nullptr);
+          continue;
+        }
+        pressure_row.push_back(study_case.water.unit_weight * psi / 1000.0);
+        saturation_row.push_back(models[*layer]->water_content(psi) / models[*layer]->saturated_water_content());
+      }
+      pressure.push_back(std::move(pressure_row));
+      saturation.push_back(std::move(saturation_row));
+    }
+    grid["times_s"].push_back(time);
+    grid["pore_pressure_kPa"].push_back(std::move(pressure));
+    grid["saturation"].push_back(std::move(saturation));
+  }
+  return grid;
 }
 
 }  // namespace
@@ -54,6 +108,12 @@ int run_seepage(const RunOptions& options) {
   summary["seepage"] = fem::to_json(result);
   summary["section"] = section_json(study_case);
   core::write_file_atomically(folder / "mass_balance.csv", fem::mass_balance_csv(result));
+  if (!study_case.seepage->probes.empty())
+    core::write_file_atomically(folder / "probes.csv", fem::probes_csv(result, *study_case.seepage));
+  if (result.field && !result.output_times.empty())
+    core::write_file_atomically(folder / "seepage_grid.json", seepage_grid_json(result, study_case).dump() + "\n");
+  core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+  summary["figure_drawn"] = draw_figure("plot_seepage.py", folder, options.quiet || options.json) == FigureStatus::drawn;
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   if (options.json) {
     std::cout << nlohmann::json{{"seepage", summary["seepage"]}}.dump(2) << "\n";

@@ -42,6 +42,16 @@ std::map<std::string, coupling::SolverRunner> solver_runners() {
       for (std::size_t i = 0; i < result.boundary_inflow.size(); ++i)
         values.push_back({"seepage", "boundary_inflow_" + std::to_string(i), result.boundary_inflow[i]});
       values.push_back({"seepage", "water_volume", result.water_volume});
+      if (!result.balance.empty() && result.balance.back().cumulative_net_inflow != 0.0)
+        values.push_back({"seepage", "mass_balance_ratio",
+                          result.balance.back().cumulative_storage_change / result.balance.back().cumulative_net_inflow});
+      // Pressure head at [seepage] probe p at each output time t (s): "pressure_head_p<p>_t<t>".
+      for (std::size_t k = 0; k < result.probe_pressure_heads.size(); ++k)
+        for (std::size_t p = 0; p < result.probe_pressure_heads[k].size(); ++p)
+          values.push_back({"seepage",
+                            "pressure_head_p" + std::to_string(p) + "_t" +
+                                std::to_string(std::lround(result.output_times[k])),
+                            result.probe_pressure_heads[k][p]});
     }
     if (study_case.srm) {
       const nlohmann::json summary = run_fem_srm(study_case, output, false);

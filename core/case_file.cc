@@ -62,6 +62,39 @@ std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
         vg_table->error("theta_r", "theta_r must be below theta_s (expected 0 <= theta_r < theta_s <= 1)");
       material.van_genuchten = vg;
     }
+    // Gardner and Haverkamp (seepage): one soil-water model per material.
+    if (auto gardner_table = table.table("gardner")) {
+      GardnerParameters gardner;
+      gardner.alpha = gardner_table->number("alpha").value_or(0.0);
+      gardner.theta_r = gardner_table->number("theta_r").value_or(0.0);
+      gardner.theta_s = gardner_table->number("theta_s").value_or(1.0);
+      if (gardner.theta_r >= gardner.theta_s)
+        gardner_table->error("theta_r", "theta_r must be below theta_s (expected 0 <= theta_r < theta_s <= 1)");
+      material.gardner = gardner;
+    }
+    if (auto haverkamp_table = table.table("haverkamp")) {
+      HaverkampParameters haverkamp;
+      haverkamp.alpha = haverkamp_table->number("alpha").value_or(1.0);
+      haverkamp.beta = haverkamp_table->number("beta").value_or(1.0);
+      haverkamp.a = haverkamp_table->number("a").value_or(1.0);
+      haverkamp.gamma = haverkamp_table->number("gamma").value_or(1.0);
+      haverkamp.theta_r = haverkamp_table->number("theta_r").value_or(0.0);
+      haverkamp.theta_s = haverkamp_table->number("theta_s").value_or(1.0);
+      haverkamp.head_unit = haverkamp_table->string("head_unit").value_or("cm") == "m" ? 1.0 : 0.01;
+      if (haverkamp.theta_r >= haverkamp.theta_s)
+        haverkamp_table->error("theta_r", "theta_r must be below theta_s (expected 0 <= theta_r < theta_s <= 1)");
+      material.haverkamp = haverkamp;
+    }
+    {
+      std::string first;
+      for (const char* model : {"van_genuchten", "gardner", "haverkamp"}) {
+        if (!table.has(model)) continue;
+        if (first.empty()) first = model;
+        else
+          table.error(model, "material '" + material.name + "' has both " + first + " and " + model +
+                                 " (expected exactly one soil-water model: van_genuchten, gardner or haverkamp)");
+      }
+    }
     materials.push_back(std::move(material));
   }
   return materials;

@@ -45,6 +45,9 @@ std::vector<KeySpec> seepage_schema_keys() {
       choices(fallback_text(key("seepage.initial", K::string, "Initial condition: hydrostatic from [water] phreatic_surface, a steady solve with the boundary conditions at t = 0, or a uniform initial_pressure_head."), "\"hydrostatic\""),
               {"hydrostatic", "steady", "pressure_head"}),
       unit(fallback(key("seepage.initial_pressure_head", K::number, "Uniform initial pressure head psi (initial = \"pressure_head\"); negative = suction."), 0.0), "m"),
+      choices(fallback_text(key("seepage.linear_solver", K::string, "Linear solver of each nonlinear iteration: direct (UMFPACK), cg-amg (conjugate gradients with algebraic multigrid, Trilinos ML; for large meshes), or auto (direct below 20000 unknowns, cg-amg above)."), "\"auto\""),
+              {"auto", "direct", "cg-amg"}),
+      unit(key("seepage.probes", K::point_list, "Points [[x, y], ...] inside the section where the pressure head is reported at every output time (summary.json and probes.csv)."), "m"),
       key("seepage.boundaries", K::table_array, "Boundary conditions, one table per part of the outline; a face takes the last entry covering it, uncovered faces are no flow."),
       required(choices(key("seepage.boundaries.part", K::string, "Which side: left (x = x_min), right (x = x_max), base, or surface (the ground)."),
                        {"left", "right", "base", "surface"})),
@@ -87,6 +90,12 @@ std::optional<SeepageSettings> read_seepage(const TableReader& top) {
                      : initial == "pressure_head" ? SeepageSettings::Initial::pressure_head
                                                   : SeepageSettings::Initial::hydrostatic;
   settings.initial_pressure_head = table->number("initial_pressure_head").value_or(0.0);
+  const std::string linear_solver = table->string("linear_solver").value_or("auto");
+  settings.linear_solver = linear_solver == "direct"   ? SeepageSettings::LinearSolver::direct
+                           : linear_solver == "cg-amg" ? SeepageSettings::LinearSolver::cg_amg
+                                                       : SeepageSettings::LinearSolver::automatic;
+  if (auto probes = table->point_list("probes"))
+    for (const Point& probe : *probes) settings.probes.emplace_back(probe.x, probe.y);
   if (table->has("initial_pressure_head") && settings.initial != SeepageSettings::Initial::pressure_head)
     table->error("initial_pressure_head",
                  "given but initial is \"" + initial + "\" (expected initial = \"pressure_head\")");
@@ -206,13 +215,15 @@ std::vector<std::string> check_seepage_case(const Case& study_case) {
   for (std::size_t i = 0; i < section.materials().size(); ++i) {
     if (!used[i]) continue;
     const Material& material = section.materials()[i];
-    for (const auto& [name, present] :
-         {std::pair{"hydraulic_conductivity", material.hydraulic_conductivity.has_value()},
-          std::pair{"van_genuchten", material.van_genuchten.has_value()}})
-      if (!present)
-        messages.push_back(where(material.source_line, std::string("materials.") + name) +
-                           "missing key for material '" + material.name +
-                           "', needed by [seepage] (expected hydraulic_conductivity and van_genuchten)");
+    if (!material.hydraulic_conductivity)
+      messages.push_back(where(material.source_line, "materials.hydraulic_conductivity") +
+                         "missing key for material '" + material.name +
+                         "', needed by [seepage] (expected hydraulic_conductivity and one of van_genuchten, "
+                         "gardner, haverkamp)");
+    if (!material.soil_water_key())
+      messages.push_back(where(material.source_line, "materials.van_genuchten") +
+                         "no soil-water model for material '" + material.name +
+                         "', needed by [seepage] (expected one of van_genuchten, gardner, haverkamp)");
   }
   const bool has_phreatic = study_case.water.source == WaterSettings::Source::phreatic_surface;
   if (settings.initial == SeepageSettings::Initial::hydrostatic && !has_phreatic &&
@@ -220,6 +231,13 @@ std::vector<std::string> check_seepage_case(const Case& study_case) {
     messages.push_back(where(settings.source_line, "seepage.initial") +
                        "initial = \"hydrostatic\" needs [water] phreatic_surface (expected a phreatic "
                        "surface, or initial = \"steady\" or \"pressure_head\")");
+  for (std::size_t p = 0; p < settings.probes.size(); ++p) {
+    const auto [x, y] = settings.probes[p];
+    if (!section.layer_at(Point{x, y}))
+      messages.push_back(where(settings.source_line, "seepage.probes") + "probe " + std::to_string(p) + " at (" +
+                         format_number(x) + ", " + format_number(y) +
+                         ") is outside the section (expected points inside the soil)");
+  }
   const std::size_t n_vertices = section.surface().vertices().size();
   for (std::size_t b = 0; b < settings.boundaries.size(); ++b) {
     const SeepageBoundary& boundary = settings.boundaries[b];

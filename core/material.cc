@@ -32,8 +32,17 @@ Stiffness Material::stiffness(const std::string& analysis) const {
 Hydraulic Material::hydraulic(const std::string& analysis) const {
   const double k = required(hydraulic_conductivity, *this,
                             "hydraulic_conductivity", analysis);
-  if (!van_genuchten) throw MissingMaterialData(name, "van_genuchten", analysis);
-  return {k, *van_genuchten};
+  if (van_genuchten) return {k, *van_genuchten};
+  if (gardner) return {k, *gardner};
+  if (haverkamp) return {k, *haverkamp};
+  throw MissingMaterialData(name, "soil-water model (van_genuchten, gardner or haverkamp)", analysis);
+}
+
+const char* Material::soil_water_key() const {
+  if (van_genuchten) return "van_genuchten";
+  if (gardner) return "gardner";
+  if (haverkamp) return "haverkamp";
+  return nullptr;
 }
 
 }  // namespace slopelab::core

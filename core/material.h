@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 namespace slopelab::core {
 
@@ -14,6 +15,30 @@ struct VanGenuchten {
   double theta_r = 0.0;  // residual volumetric water content
   double theta_s = 0.0;  // saturated volumetric water content
 };
+
+// Gardner (1958) exponential model (Srivastava & Yeh 1991 eq. 2, 3):
+// K_r = e^(α ψ), θ = θ_r + (θ_s − θ_r) e^(α ψ).
+struct GardnerParameters {
+  double alpha = 0.0;  // 1/m
+  double theta_r = 0.0;
+  double theta_s = 0.0;
+};
+
+// Haverkamp et al. (1977) model (Celia et al. 1990; Vauclin et al. 1979):
+// θ = θ_r + (θ_s − θ_r) α / (α + |h|^β), K_r = A / (A + |h|^γ), with the head
+// h = ψ / head_unit in the unit the parameters were published in.
+struct HaverkampParameters {
+  double alpha = 0.0;  // (head unit)^beta
+  double beta = 0.0;
+  double a = 0.0;      // A, (head unit)^gamma
+  double gamma = 0.0;
+  double theta_r = 0.0;
+  double theta_s = 0.0;
+  double head_unit = 0.01;  // m per unit of h in the parameters (cm)
+};
+
+// The soil-water model of a material: exactly one per material.
+using SoilWaterParameters = std::variant<VanGenuchten, GardnerParameters, HaverkampParameters>;
 
 struct Strength {
   double cohesion = 0.0;         // Pa, c'
@@ -28,7 +53,7 @@ struct Stiffness {
 
 struct Hydraulic {
   double conductivity = 0.0;  // m/s, saturated
-  VanGenuchten van_genuchten;
+  SoilWaterParameters soil_water;
 };
 
 // Raised when an analysis needs a material group the case does not give.
@@ -52,10 +77,20 @@ struct Material {
   std::optional<double> cohesion;          // Pa
   std::optional<double> friction_angle;    // rad
   double dilatancy_angle = 0.0;            // rad
+  // φ_b: strength gained per unit of matric suction (Fredlund, Morgenstern
+  // & Widger 1978, τ = c' + (σ − u_a) tan φ' + (u_a − u_w) tan φ_b); 0 =
+  // suction ignored (the conservative default of the LEM).
+  double unsaturated_friction_angle = 0.0;  // rad
   std::optional<double> youngs_modulus;    // Pa
   std::optional<double> poisson_ratio;
   std::optional<double> hydraulic_conductivity;  // m/s
+  // At most one of these (the reader reports a second one).
   std::optional<VanGenuchten> van_genuchten;
+  std::optional<GardnerParameters> gardner;
+  std::optional<HaverkampParameters> haverkamp;
+
+  // The case-file key of the soil-water model given, or nullptr.
+  const char* soil_water_key() const;
 
   // The groups, or MissingMaterialData naming this material, the first
   // missing key and the analysis that needs it.

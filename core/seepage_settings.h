@@ -49,6 +49,13 @@ struct SeepageSettings {
   Initial initial = Initial::hydrostatic;
   double initial_pressure_head = 0.0;  // m (Initial::pressure_head)
   std::vector<SeepageBoundary> boundaries;
+  // Linear solver of each Picard iteration (fem/richards_linear_solver.h):
+  // automatic = UMFPACK below 2e4 unknowns, CG + AMG from there on.
+  enum class LinearSolver { automatic, direct, cg_amg };
+  LinearSolver linear_solver = LinearSolver::automatic;
+  // Points (x, y) where the pressure head is reported at every output time
+  // (summary.json "probes", probes.csv).
+  std::vector<std::pair<double, double>> probes;  // m
 };
 
 // Rainfall intensity over time: points (t_i, q_i). Zero before the first

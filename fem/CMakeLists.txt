@@ -9,6 +9,7 @@ add_library(slopelab_fem
   haverkamp.cc
   richards.cc
   richards_assembly.cc
+  richards_linear_solver.cc
   seepage_pore_pressure.cc
   seepage_output.cc
   seepage_analysis.cc

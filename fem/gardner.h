@@ -2,15 +2,12 @@
 // Gardner (1958) exponential model, as used by Srivastava & Yeh (1991):
 //   K_r = e^(α ψ),  θ = θ_r + (θ_s − θ_r) e^(α ψ)   (S&Y eq. 2, 3)
 // which makes the Richards equation linear in K (their analytical solution).
+#include "core/material.h"
 #include "fem/soil_water_model.h"
 
 namespace slopelab::fem {
 
-struct GardnerParameters {
-  double alpha = 0.0;  // 1/m
-  double theta_r = 0.0;
-  double theta_s = 0.0;
-};
+using core::GardnerParameters;  // alpha in 1/m
 
 class Gardner final : public SoilWaterModel {
  public:

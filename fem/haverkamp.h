@@ -4,19 +4,12 @@
 // parameters (cm there):
 //   θ = θ_r + (θ_s − θ_r) α / (α + |h|^β),   K_r = A / (A + |h|^γ)
 // h = ψ / head_unit, ψ in m; head_unit = 0.01 m for parameters in cm.
+#include "core/material.h"
 #include "fem/soil_water_model.h"
 
 namespace slopelab::fem {
 
-struct HaverkampParameters {
-  double alpha = 0.0;  // (head unit)^beta
-  double beta = 0.0;
-  double a = 0.0;      // A, (head unit)^gamma
-  double gamma = 0.0;
-  double theta_r = 0.0;
-  double theta_s = 0.0;
-  double head_unit = 0.01;  // m per unit of h in the parameters
-};
+using core::HaverkampParameters;
 
 class Haverkamp final : public SoilWaterModel {
  public:

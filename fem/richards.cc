@@ -7,7 +7,6 @@
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/numerics/matrix_tools.h>
 
 #include <algorithm>
@@ -22,10 +21,25 @@ namespace slopelab::fem {
 
 using Kind = core::SeepageBoundary::Kind;
 
+namespace {
+
+RichardsLinearSolver::Method linear_solver_method(core::SeepageSettings::LinearSolver choice) {
+  switch (choice) {
+    case core::SeepageSettings::LinearSolver::direct: return RichardsLinearSolver::Method::direct;
+    case core::SeepageSettings::LinearSolver::cg_amg: return RichardsLinearSolver::Method::cg_amg;
+    case core::SeepageSettings::LinearSolver::automatic: break;
+  }
+  return RichardsLinearSolver::Method::automatic;
+}
+
+}  // namespace
+
 // ---------------------------------------------------------------- set-up
 
 RichardsSolver::RichardsSolver(RichardsProblem problem)
-    : problem_(std::move(problem)), fe_(static_cast<unsigned int>(problem_.settings.degree)) {
+    : problem_(std::move(problem)),
+      fe_(static_cast<unsigned int>(problem_.settings.degree)),
+      linear_solver_(linear_solver_method(problem_.settings.linear_solver), problem_.settings.degree > 1) {
   if (!problem_.section) throw std::invalid_argument("RichardsSolver: no section");
   if (problem_.layers.size() != problem_.section->n_layers())
     throw std::invalid_argument("RichardsSolver: one hydraulic layer per section layer needed");
@@ -234,9 +248,7 @@ int RichardsSolver::solve_nonlinear(double time, double step) {
     residual *= -1.0;
     delta = 0.0;
     dealii::MatrixTools::apply_boundary_values(fixed_increments, system_matrix_, delta, residual, true);
-    dealii::SparseDirectUMFPACK direct;
-    direct.initialize(system_matrix_);
-    direct.vmult(delta, residual);
+    linear_solver_.solve(system_matrix_, delta, residual);
     if (!std::isfinite(delta.l2_norm())) return -1;
     const double max_delta = delta.linfty_norm();
     // Picard can settle into a cycle where nodes cross ψ = 0 (the kink of

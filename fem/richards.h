@@ -29,6 +29,10 @@
 // exceeds 0 becomes ψ = 0; a seepage node drawing water in, or a ponded node
 // taking more than the rain brings, is released.
 //
+// The linear system of each iteration is SPD (fixed nodes eliminated
+// symmetrically) and is solved by UMFPACK or, for large meshes, CG with an
+// AMG preconditioner (fem/richards_linear_solver.h).
+//
 // Steady state drops the storage term. Transient runs adapt Δt to the
 // iteration count within [min_step, max_step], retry a failed step with half
 // the step and stop with NonConvergence at min_step.
@@ -50,6 +54,7 @@
 #include "core/polyline.h"
 #include "core/section.h"
 #include "core/seepage_settings.h"
+#include "fem/richards_linear_solver.h"
 #include "fem/soil_water_model.h"
 #include "fem/water_balance.h"
 
@@ -121,6 +126,10 @@ class RichardsSolver {
   // Water volume in the soil (m² per m), Σ M_L θ(ψ).
   double water_volume() const;
   dealii::Point<2> support_point(unsigned int dof) const { return support_points_[dof]; }
+  // Counts of the linear solves (direct / CG iterations / AMG builds).
+  const RichardsLinearSolver::Statistics& linear_solver_statistics() const {
+    return linear_solver_.statistics();
+  }
 
  private:
   // A node on a boundary with a condition other than no flow.
@@ -163,6 +172,7 @@ class RichardsSolver {
   std::vector<unsigned int> storage_layers_;
   std::vector<double> storage_weights_;
   std::vector<BoundaryNode> boundary_nodes_;
+  RichardsLinearSolver linear_solver_;
   double time_ = 0.0;
   double last_rain_intensity_ = 0.0;
   std::vector<StepBalance> balance_;

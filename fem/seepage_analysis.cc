@@ -12,9 +12,26 @@
 #include "core/output.h"
 #include "fem/richards.h"
 #include "fem/seepage_output.h"
+#include "fem/gardner.h"
+#include "fem/haverkamp.h"
 #include "fem/van_genuchten.h"
 
 namespace slopelab::fem {
+
+std::shared_ptr<const SoilWaterModel> make_soil_water_model(const core::SoilWaterParameters& parameters) {
+  struct Make {
+    std::shared_ptr<const SoilWaterModel> operator()(const core::VanGenuchten& p) const {
+      return std::make_shared<VanGenuchtenMualem>(p);
+    }
+    std::shared_ptr<const SoilWaterModel> operator()(const core::GardnerParameters& p) const {
+      return std::make_shared<Gardner>(p);
+    }
+    std::shared_ptr<const SoilWaterModel> operator()(const core::HaverkampParameters& p) const {
+      return std::make_shared<Haverkamp>(p);
+    }
+  };
+  return std::visit(Make{}, parameters);
+}
 
 namespace {
 
@@ -29,7 +46,7 @@ RichardsProblem problem_from_case(const core::Case& study_case) {
     problem.phreatic_surface = core::Polyline(study_case.water.phreatic_surface);
   for (std::size_t layer = 0; layer < study_case.section.n_layers(); ++layer) {
     const core::Hydraulic hydraulic = study_case.section.layer_material(layer).hydraulic("seepage");
-    problem.layers.push_back({hydraulic.conductivity, std::make_shared<VanGenuchtenMualem>(hydraulic.van_genuchten)});
+    problem.layers.push_back({hydraulic.conductivity, make_soil_water_model(hydraulic.soil_water)});
   }
   return problem;
 }
@@ -57,6 +74,10 @@ SeepageAnalysisResult run_seepage_analysis(const core::Case& study_case, const S
     if (!result.output_times.empty() && !(time > result.output_times.back())) return;
     result.output_times.push_back(time);
     result.field->add_snapshot(time, lexicographic_cell_values(solver));
+    std::vector<double> probe_heads;
+    for (const auto& [x, y] : solver.problem().settings.probes)
+      probe_heads.push_back(result.field->pressure_head(core::Point{x, y}, time));
+    result.probe_pressure_heads.push_back(std::move(probe_heads));
     if (vtu) result.vtu_files.push_back(vtu->write(solver, time));
     if (options.progress) {
       const auto elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -87,6 +108,12 @@ SeepageAnalysisResult run_seepage_analysis(const core::Case& study_case, const S
   result.water_volume = solver.water_volume();
   result.min_pressure_head = *std::min_element(solver.pressure_head().begin(), solver.pressure_head().end());
   result.max_pressure_head = *std::max_element(solver.pressure_head().begin(), solver.pressure_head().end());
+  const RichardsLinearSolver::Statistics& statistics = solver.linear_solver_statistics();
+  result.linear_solver = statistics.amg_builds == 0 ? "direct"
+                          : statistics.amg_fallbacks > 0 ? "cg-amg, then direct (CG did not converge)"
+                                                         : "cg-amg";
+  result.n_cg_iterations = statistics.cg_iterations;
+  result.n_amg_builds = statistics.amg_builds;
   result.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }
@@ -108,6 +135,11 @@ nlohmann::json to_json(const SeepageAnalysisResult& result) {
   json["boundary_inflow_m2_per_s"] = result.boundary_inflow;
   json["output_times_s"] = result.output_times;
   json["vtu_files"] = result.vtu_files;
+  json["linear_solver"] = {{"method", result.linear_solver},
+                           {"cg_iterations", result.n_cg_iterations},
+                           {"amg_builds", result.n_amg_builds}};
+  if (!result.probe_pressure_heads.empty() && !result.probe_pressure_heads.front().empty())
+    json["probe_pressure_head_m"] = result.probe_pressure_heads;  // [output time][probe]
   if (!result.balance.empty()) {
     const StepBalance& last = result.balance.back();
     double rainfall = 0.0, runoff = 0.0;
@@ -134,6 +166,22 @@ std::string mass_balance_csv(const SeepageAnalysisResult& result) {
                                       step.rainfall, static_cast<double>(step.n_ponded_nodes),
                                       static_cast<double>(step.n_seepage_nodes),
                                       step.cumulative_relative_error});
+  return table.str();
+}
+
+std::string probes_csv(const SeepageAnalysisResult& result, const core::SeepageSettings& settings) {
+  std::vector<std::string> columns{"time_s"};
+  for (std::size_t p = 0; p < settings.probes.size(); ++p) {
+    std::ostringstream name;
+    name << "psi_m_at_" << settings.probes[p].first << "_" << settings.probes[p].second;
+    columns.push_back(name.str());
+  }
+  core::CsvTable table(columns);
+  for (std::size_t k = 0; k < result.output_times.size() && k < result.probe_pressure_heads.size(); ++k) {
+    std::vector<double> row{result.output_times[k]};
+    row.insert(row.end(), result.probe_pressure_heads[k].begin(), result.probe_pressure_heads[k].end());
+    table.add_row(row);
+  }
   return table.str();
 }
 

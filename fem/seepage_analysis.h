@@ -1,6 +1,6 @@
 #pragma once
 // `slopelab seepage` and `[water] source = "seepage"` in one place: the case
-// → a RichardsProblem (van Genuchten–Mualem per material), the run (steady
+// → a RichardsProblem (one soil-water model per material), the run (steady
 // or transient), the stored fields as a PorePressureField and the VTU
 // series. No deal.II types here, so app/ and coupling/ can use it.
 #include <nlohmann/json.hpp>
@@ -13,9 +13,13 @@
 
 #include "core/case.h"
 #include "fem/seepage_pore_pressure.h"
+#include "fem/soil_water_model.h"
 #include "fem/water_balance.h"
 
 namespace slopelab::fem {
+
+// The model class for a material's case-file parameters.
+std::shared_ptr<const SoilWaterModel> make_soil_water_model(const core::SoilWaterParameters& parameters);
 
 struct SeepageRunOptions {
   std::optional<std::filesystem::path> vtu_folder;  // none: no field files
@@ -37,6 +41,12 @@ struct SeepageAnalysisResult {
   std::vector<double> boundary_inflow;     // m²/s per entry of [[seepage.boundaries]], final state
   double water_volume = 0.0;               // m² (per m width), final state
   double min_pressure_head = 0.0, max_pressure_head = 0.0;  // m, final state
+  // Pressure head (m) at each [seepage] probe, one row per output time.
+  std::vector<std::vector<double>> probe_pressure_heads;
+  // Linear solves of the Picard iterations.
+  std::string linear_solver;  // "direct" or "cg-amg" (the one used for this mesh)
+  unsigned long n_cg_iterations = 0;
+  unsigned long n_amg_builds = 0;
   std::unique_ptr<SeepagePorePressure> field;
   // Set when the run stopped on non-convergence (the partial results above
   // are up to the last good step).
@@ -50,6 +60,8 @@ nlohmann::json to_json(const SeepageAnalysisResult& result);
 // One row per step: time, step, iterations, storage change, inflow, outflow,
 // runoff, rainfall, cumulative relative error.
 std::string mass_balance_csv(const SeepageAnalysisResult& result);
+// One row per output time: time, then the pressure head at each probe.
+std::string probes_csv(const SeepageAnalysisResult& result, const core::SeepageSettings& settings);
 
 // deal.II is built with MPI: one of these must live while deal.II runs
 // (in `main` of the seepage command and of the FE tests).

@@ -5,6 +5,7 @@
 #include <deal.II/numerics/data_postprocessor.h>
 
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "core/output.h"
@@ -69,7 +70,10 @@ std::string SeepageVtuSeries::write(const RichardsSolver& solver, double time) {
   data_out.add_data_vector(solver.pressure_head(), postprocessor);
   data_out.add_data_vector(material, "material_id", dealii::DataOut<2>::type_cell_data);
   data_out.build_patches(static_cast<unsigned int>(solver.problem().settings.degree));
-  dealii::DataOutBase::VtkFlags flags(time);
+  // zlib at its fastest level: the default (best compression) took about a
+  // third of a 1e5-unknown steady run for ~15 % smaller files.
+  dealii::DataOutBase::VtkFlags flags(time, std::numeric_limits<unsigned int>::min(), false,
+                                      dealii::DataOutBase::VtkFlags::best_speed);
   data_out.set_flags(flags);
   std::ostringstream vtu;
   data_out.write_vtu(vtu);

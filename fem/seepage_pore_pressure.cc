@@ -29,11 +29,15 @@ BilinearMap make_map(const std::array<core::Point, 4>& v) {
 }
 
 // Reference coordinates of p by Newton's method (exact after one step for a
-// parallelogram). Returns false when it does not converge.
+// parallelogram). Returns false when it does not converge. The increments
+// cannot fall below the round-off of the coordinates relative to the cell
+// size (x ~ 50 m, cells ~ 0.05 m: ~1e-13), so the last iteration only needs
+// a step far below any use of (ξ, η) (1e-9) rather than 1e-13.
 bool invert(const BilinearMap& map, const core::Point& p, double& xi, double& eta) {
   xi = 0.5;
   eta = 0.5;
-  for (int iteration = 0; iteration < 8; ++iteration) {
+  constexpr int max_iterations = 10;
+  for (int iteration = 0; iteration < max_iterations; ++iteration) {
     const double rx = map.a.x + map.b.x * xi + map.c.x * eta + map.d.x * xi * eta - p.x;
     const double ry = map.a.y + map.b.y * xi + map.c.y * eta + map.d.y * xi * eta - p.y;
     const double j11 = map.b.x + map.d.x * eta, j12 = map.c.x + map.d.x * xi;
@@ -44,7 +48,8 @@ bool invert(const BilinearMap& map, const core::Point& p, double& xi, double& et
     const double deta = (-j21 * rx + j11 * ry) / determinant;
     xi -= dxi;
     eta -= deta;
-    if (std::abs(dxi) + std::abs(deta) < 1e-13) return true;
+    const double step = std::abs(dxi) + std::abs(deta);
+    if (step < 1e-13 || (iteration == max_iterations - 1 && step < 1e-9)) return true;
   }
   return false;
 }

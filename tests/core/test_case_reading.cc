@@ -51,7 +51,7 @@ pressure = [10, 20]
   EXPECT_DOUBLE_EQ(c.loads[0].pressure_end, 20000.0);
   const Material& sand = c.section.materials()[0];
   EXPECT_DOUBLE_EQ(sand.dilatancy_angle, 0.0);
-  EXPECT_DOUBLE_EQ(sand.hydraulic("seepage").van_genuchten.n, 1.6);
+  EXPECT_DOUBLE_EQ(std::get<slopelab::core::VanGenuchten>(sand.hydraulic("seepage").soil_water).n, 1.6);
   EXPECT_THROW(sand.stiffness("sph"), MissingMaterialData);
   try {
     sand.stiffness("sph");

@@ -226,7 +226,7 @@ initial_pressure_head = -1.0
   ASSERT_EQ(messages.size(), 2u);
   EXPECT_EQ(messages[0].rfind("case.toml:2:1: materials.hydraulic_conductivity: missing key for material 'rock'", 0), 0u)
       << messages[0];
-  EXPECT_NE(messages[1].find("materials.van_genuchten: missing key for material 'rock'"), std::string::npos);
+  EXPECT_NE(messages[1].find("materials.van_genuchten: no soil-water model for material 'rock'"), std::string::npos);
 }
 
 TEST(SeepageCaseErrors, HydrostaticNeedsAPhreaticSurface) {

@@ -91,3 +91,37 @@ TEST(SeepagePorePressure, QuadraticElementsRepresentQuadraticFields) {
   for (double x : {0.1, 0.33, 0.77})
     for (double y : {0.05, 0.5, 0.95}) EXPECT_NEAR(field.pressure_head({x, y}, 0.0), x * x, 1e-12);
 }
+
+// Small distorted cells far from the origin (cells of a few cm at x ~ 1 km):
+// Newton's increments stall at the round-off of the coordinates, which must
+// not make points inside the mesh look outside it (a regression: NaN heads
+// at ~5 % of the points of a 0.2 m slope mesh at x = 20..70 m).
+TEST(SeepagePorePressure, FindsEveryPointOfSmallCellsFarFromTheOrigin) {
+  const int n = 60;
+  const double size = 0.02, x0 = 1000.0, y0 = 500.0;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.3 * size, 0.3 * size);
+  std::vector<std::vector<core::Point>> vertex(n + 1, std::vector<core::Point>(n + 1));
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const bool interior = i > 0 && j > 0 && i < n && j < n;
+      vertex[i][j] = {x0 + size * i + (interior ? jitter(random) : 0.0),
+                      y0 + size * j + (interior ? jitter(random) : 0.0)};
+    }
+  // ψ linear in (x, y): reproduced exactly by the isoparametric Q1 cells.
+  const auto linear = [&](const core::Point& p) { return 3.0 + 2.0 * (p.x - x0) - 5.0 * (p.y - y0); };
+  std::vector<std::array<core::Point, 4>> cells;
+  std::vector<double> values;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      cells.push_back({vertex[i][j], vertex[i + 1][j], vertex[i][j + 1], vertex[i + 1][j + 1]});
+      for (const core::Point& corner : cells.back()) values.push_back(linear(corner));
+    }
+  fem::SeepagePorePressure field(cells, 1, 9810.0);
+  field.add_snapshot(0.0, values);
+  std::uniform_real_distribution<double> inside(1e-6, n * size - 1e-6);
+  for (int k = 0; k < 20000; ++k) {
+    const core::Point p{x0 + inside(random), y0 + inside(random)};
+    ASSERT_NEAR(field.pressure_head(p, 0.0), linear(p), 1e-9) << p.x << " " << p.y;
+  }
+}

@@ -1,0 +1,96 @@
+#include "fem/richards_linear_solver.h"
+
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparse_direct.h>
+#include <deal.II/lac/trilinos_precondition.h>
+
+#include <algorithm>
+
+namespace slopelab::fem {
+
+struct RichardsLinearSolver::Amg {
+  dealii::TrilinosWrappers::PreconditionAMG preconditioner;
+};
+
+RichardsLinearSolver::RichardsLinearSolver(Method method, bool higher_order_elements)
+    : method_(method), higher_order_elements_(higher_order_elements) {}
+
+RichardsLinearSolver::~RichardsLinearSolver() = default;
+
+RichardsLinearSolver::Method RichardsLinearSolver::method_for(unsigned int n_unknowns) const {
+  if (method_ != Method::automatic) return method_;
+  return n_unknowns >= amg_threshold ? Method::cg_amg : Method::direct;
+}
+
+void RichardsLinearSolver::solve_direct(const dealii::SparseMatrix<double>& matrix, dealii::Vector<double>& x,
+                                        const dealii::Vector<double>& rhs) {
+  dealii::SparseDirectUMFPACK direct;
+  direct.initialize(matrix);
+  direct.vmult(x, rhs);
+  ++statistics_.direct_solves;
+}
+
+void RichardsLinearSolver::build_preconditioner(const dealii::SparseMatrix<double>& matrix) {
+  dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+  data.elliptic = true;  // scalar diffusion: smoothed aggregation, Chebyshev smoother
+  data.higher_order_elements = higher_order_elements_;
+  data.n_cycles = 1;
+  data.smoother_sweeps = 2;
+  // K(ψ) varies over orders of magnitude between wet and dry soil: a small
+  // threshold keeps the strong couplings together when aggregating.
+  data.aggregation_threshold = 0.02;
+  // Made on first use: Trilinos objects need MPI initialised (MpiSession),
+  // which direct-only users (e.g. small tests) do not have.
+  if (!amg_) amg_ = std::make_unique<Amg>();
+  amg_->preconditioner.initialize(matrix, data);
+  ++statistics_.amg_builds;
+  need_rebuild_ = false;
+}
+
+void RichardsLinearSolver::solve(const dealii::SparseMatrix<double>& matrix, dealii::Vector<double>& x,
+                                 const dealii::Vector<double>& rhs) {
+  ++statistics_.solves;
+  if (method_for(matrix.m()) == Method::direct) {
+    solve_direct(matrix, x, rhs);
+    return;
+  }
+  const double target = relative_tolerance * rhs.l2_norm();
+  if (target == 0.0) {
+    x = 0.0;
+    return;
+  }
+  // Two attempts: with the kept hierarchy, then with a fresh one. If CG still
+  // fails (it can for extreme conductivity contrasts, e.g. K_r ~ 1e-10 in
+  // dry soil above a free surface, where the matrix is SPD but very badly
+  // conditioned), this solver uses UMFPACK from then on.
+  if (amg_failed_) {
+    solve_direct(matrix, x, rhs);
+    return;
+  }
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    const bool fresh = need_rebuild_;
+    if (fresh) build_preconditioner(matrix);
+    dealii::SolverControl control(max_cg_iterations, target, false, false);
+    dealii::SolverCG<dealii::Vector<double>> cg(control);
+    x = 0.0;
+    try {
+      cg.solve(matrix, x, rhs, amg_->preconditioner);
+    } catch (const dealii::SolverControl::NoConvergence&) {
+      statistics_.cg_iterations += control.last_step();
+      need_rebuild_ = true;
+      if (fresh) break;
+      continue;
+    }
+    const unsigned int iterations = control.last_step();
+    statistics_.cg_iterations += iterations;
+    if (fresh) iterations_after_rebuild_ = iterations;
+    else if (iterations > std::max(2 * iterations_after_rebuild_, 10u)) need_rebuild_ = true;
+    return;
+  }
+  amg_failed_ = true;
+  ++statistics_.amg_fallbacks;
+  solve_direct(matrix, x, rhs);
+}
+
+}  // namespace slopelab::fem

@@ -1,0 +1,69 @@
+#pragma once
+// The linear solve inside each Picard iteration of the Richards solver
+// (fem/richards.h): J δ = −R with J = M_L C/Δt + A(K) after the fixed nodes
+// have been eliminated symmetrically (MatrixTools::apply_boundary_values with
+// eliminate_columns), so J is symmetric positive definite: A(K) is the SPD
+// stiffness of a diffusion operator with K > 0 once a Dirichlet node exists,
+// and the lumped capacity adds a non-negative diagonal.
+//
+// Two methods:
+//  - direct: UMFPACK (SparseDirectUMFPACK), refactorised every call; robust
+//    and the fastest below ~1e4 unknowns;
+//  - cg_amg: conjugate gradients preconditioned by smoothed-aggregation AMG
+//    (Trilinos ML via TrilinosWrappers::PreconditionAMG). Between Picard
+//    iterations and time steps J changes only through K(ψ), C(ψ) and the
+//    active sets, so the AMG hierarchy is kept and rebuilt only when CG needs
+//    clearly more iterations than right after the last rebuild (any SPD
+//    preconditioner leaves CG exact; a stale one only costs iterations).
+// auto picks cg_amg from `amg_threshold` unknowns on.
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <memory>
+
+namespace slopelab::fem {
+
+class RichardsLinearSolver {
+ public:
+  enum class Method { automatic, direct, cg_amg };
+  struct Statistics {
+    unsigned long solves = 0;
+    unsigned long direct_solves = 0;
+    unsigned long amg_builds = 0;
+    unsigned long cg_iterations = 0;
+    unsigned long amg_fallbacks = 0;  // CG failed with a fresh AMG: UMFPACK since
+  };
+
+  explicit RichardsLinearSolver(Method method = Method::automatic, bool higher_order_elements = false);
+  ~RichardsLinearSolver();
+
+  // x = matrix⁻¹ rhs. `x` is overwritten (its entries are the start of CG).
+  void solve(const dealii::SparseMatrix<double>& matrix, dealii::Vector<double>& x,
+             const dealii::Vector<double>& rhs);
+  // The next solve rebuilds the AMG hierarchy (e.g. after a failed step).
+  void invalidate_preconditioner() { need_rebuild_ = true; }
+  Method method_for(unsigned int n_unknowns) const;
+  const Statistics& statistics() const { return statistics_; }
+
+  static constexpr unsigned int amg_threshold = 20000;
+  // CG stops at |r| <= relative_tolerance |rhs|: the Picard loop converges on
+  // max |δ| < tolerance (1e-6 m typ.) and δ is this accurate relative to |R|.
+  static constexpr double relative_tolerance = 1e-10;
+  static constexpr unsigned int max_cg_iterations = 500;
+
+ private:
+  void solve_direct(const dealii::SparseMatrix<double>& matrix, dealii::Vector<double>& x,
+                    const dealii::Vector<double>& rhs);
+  void build_preconditioner(const dealii::SparseMatrix<double>& matrix);
+
+  struct Amg;  // keeps Trilinos out of this header
+  Method method_;
+  bool higher_order_elements_;
+  std::unique_ptr<Amg> amg_;
+  bool need_rebuild_ = true;
+  bool amg_failed_ = false;
+  unsigned int iterations_after_rebuild_ = 0;
+  Statistics statistics_;
+};
+
+}  // namespace slopelab::fem
