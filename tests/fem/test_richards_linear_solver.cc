@@ -87,13 +87,14 @@ TEST(RichardsLinearSolver, AmgMatchesUmfpackOnTheSteadyDam) {
 
 TEST(RichardsLinearSolver, AmgMatchesUmfpackOnATransient) {
   ensure_mpi();
-  // The dam filling from ψ = −0.5 m for an hour.
+  // The dam filling from ψ = −0.5 m for 20 minutes.
   core::Case direct_case = dam_case("direct"), amg_case = dam_case("cg-amg");
   for (core::Case* c : {&direct_case, &amg_case}) {
     c->seepage->analysis = core::SeepageSettings::Analysis::transient;
     c->seepage->initial = core::SeepageSettings::Initial::pressure_head;
     c->seepage->initial_pressure_head = -0.5;
-    c->seepage->end_time = 3600.0;
+    c->seepage->mesh_size = 1.0;  // 1 751 DOFs: keeps the test well under 60 s
+    c->seepage->end_time = 1200.0;
     c->seepage->initial_step = 60.0;
     c->seepage->max_step = 600.0;
     c->seepage->tolerance = 1e-8;
