@@ -9,6 +9,7 @@ add_library(slopelab_app
   run_options.cc
   section_json.cc
   srm_command.cc
+  study_command.cc
   verify_command.cc
 )
 target_include_directories(slopelab_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@
 #include "app/runout_command.h"
 #include "app/seepage_command.h"
 #include "app/srm_command.h"
+#include "app/study_command.h"
 #include "app/verify_command.h"
 
 #include "app/run_options.h"
@@ -22,6 +23,7 @@
 #include "core/case_schema.h"
 #include "core/version.h"
 #include "coupling/pore_pressure_source.h"
+#include "coupling/rainfall_study.h"
 #include "fem/deal_ii_info.h"
 
 namespace {
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
       ->callback([&] { run = slopelab::app::run_lem; });
   slopelab::app::register_srm_command(app, options, run);
   slopelab::app::register_footing_command(app, options, run);
+  slopelab::app::register_study_command(app, options, run);
   add_analysis(app, "runout", "SPH runout: the section collapses under gravity until at rest", options)
       ->callback([&] { run = slopelab::app::run_runout; })
       ->add_flag("--resume", options.resume,
@@ -106,6 +109,9 @@ int main(int argc, char** argv) {
   } catch (const slopelab::core::CaseError& error) {
     std::cerr << error.what() << "\n";
     return input_error_status;
+  } catch (const slopelab::coupling::StudyError& error) {
+    std::cerr << "slopelab: study: " << error.what() << "\n";
+    return run_error_status;
   } catch (const slopelab::coupling::UnavailableWaterSource& error) {
     std::cerr << error.what() << "\n";
     return input_error_status;

@@ -43,6 +43,20 @@ std::string particles_csv(const sph::RunoutResult& result) {
 
 }  // namespace
 
+nlohmann::json write_runout_outputs(const core::Case& study_case, const sph::RunoutResult& result,
+                                    const fs::path& folder, bool quiet) {
+  nlohmann::json summary =
+      core::summary_header("runout", study_case.path, study_case.title, study_case.input_json);
+  summary["runout"] = sph::to_json(result);
+  summary["section"] = section_json(study_case);
+  core::write_file_atomically(folder / "history.csv", history_csv(result));
+  core::write_file_atomically(folder / "surface.csv", surface_csv(result));
+  core::write_file_atomically(folder / "particles.csv", particles_csv(result));
+  core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+  summary["figure_drawn"] = draw_figure("plot_runout.py", folder, quiet) == FigureStatus::drawn;
+  return summary;
+}
+
 int run_runout(const RunOptions& options) {
   const core::Case study_case = core::read_case(options.case_path);
   if (!study_case.sph)
@@ -76,15 +90,10 @@ int run_runout(const RunOptions& options) {
   const sph::RunoutResult result = sph::run_runout(study_case, run_options);
   if (show_progress) std::cerr << "\n";
 
-  nlohmann::json summary =
-      core::summary_header("runout", study_case.path, study_case.title, study_case.input_json);
-  summary["runout"] = sph::to_json(result);
-  summary["section"] = section_json(study_case);
-  core::write_file_atomically(folder / "history.csv", history_csv(result));
-  core::write_file_atomically(folder / "surface.csv", surface_csv(result));
-  core::write_file_atomically(folder / "particles.csv", particles_csv(result));
-  core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
-  const FigureStatus figure = draw_figure("plot_runout.py", folder, options.quiet || options.json);
+  const nlohmann::json summary =
+      write_runout_outputs(study_case, result, folder, options.quiet || options.json);
+  const FigureStatus figure =
+      summary["figure_drawn"].get<bool>() ? FigureStatus::drawn : FigureStatus::skipped;
   if (options.json) {
     std::cout << nlohmann::json{{"runout", summary["runout"]}}.dump(2) << "\n";
   } else if (!options.quiet) {

@@ -3,6 +3,7 @@ add_library(slopelab_core
   case_seepage.cc
   case_sph.cc
   case_srm.cc
+  case_study.cc
   case_schema.cc
   material.cc
   output.cc

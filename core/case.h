@@ -13,6 +13,7 @@
 #include "core/seepage_settings.h"
 #include "core/sph_settings.h"
 #include "core/srm_settings.h"
+#include "core/study_settings.h"
 
 namespace slopelab::core {
 
@@ -92,6 +93,7 @@ struct Case {
   std::optional<SphSettings> sph;
   std::optional<SrmSettings> srm;
   std::optional<FootingSettings> footing;
+  std::optional<StudySettings> study;
 
   // Names of the analyses this file configures ("lem", …).
   std::vector<std::string> configured_analyses() const;

@@ -44,6 +44,12 @@ std::vector<Material> read_materials(const std::vector<TableReader>& tables) {
     if (auto c = table.number("cohesion")) material.cohesion = *c * kilo;
     if (auto phi = table.number("friction_angle")) material.friction_angle = *phi * degree;
     material.dilatancy_angle = table.number("dilatancy_angle").value_or(0.0) * degree;
+    material.unsaturated_friction_angle = table.number("unsaturated_friction_angle").value_or(0.0) * degree;
+    if (table.has("unsaturated_friction_angle") && material.friction_angle &&
+        material.unsaturated_friction_angle > *material.friction_angle + 1e-12)
+      table.error("unsaturated_friction_angle",
+                  "phi_b = " + std::to_string(material.unsaturated_friction_angle / degree) +
+                      " deg exceeds friction_angle (expected 0 <= unsaturated_friction_angle <= friction_angle)");
     if (table.has("dilatancy_angle") && material.friction_angle &&
         material.dilatancy_angle > *material.friction_angle + 1e-12)
       table.error("dilatancy_angle",
@@ -339,6 +345,15 @@ Case read_document(const toml::table& document, const std::string& display_path)
   std::optional<SphSettings> sph = read_sph(top);
   std::optional<SrmSettings> srm = read_srm(top);
   std::optional<FootingSettings> footing = read_footing(top);
+  StudyContext study_context;
+  study_context.has_lem = lem.has_value();
+  study_context.transient_seepage = seepage && seepage->analysis == SeepageSettings::Analysis::transient;
+  study_context.has_rainfall = rainfall.has_value();
+  study_context.water_from_seepage = water.source == WaterSettings::Source::seepage;
+  study_context.has_sph = sph.has_value();
+  study_context.has_srm = srm.has_value();
+  study_context.end_time = seepage ? seepage->end_time : 0.0;
+  std::optional<StudySettings> study = read_study(top, study_context);
   if (geometry) check_material_groups(materials, geometry->layers, material_tables, lem);
   if (!diagnostics.empty() || !geometry) {
     if (diagnostics.empty()) diagnostics.error(document.source(), "geometry", "invalid geometry");
@@ -350,7 +365,7 @@ Case read_document(const toml::table& document, const std::string& display_path)
     Section section(geometry->surface, geometry->base, geometry->layers, std::move(materials));
     Case result{display_path, title, json.str(), std::move(section), std::move(water),
                 std::move(loads), std::move(lem), std::move(seepage), std::move(rainfall),
-                std::move(sph), std::move(srm), std::move(footing)};
+                std::move(sph), std::move(srm), std::move(footing), std::move(study)};
     return result;
   } catch (const std::invalid_argument& invalid) {
     // Only the CGAL validation can get here (the rules were checked above).
@@ -371,6 +386,7 @@ std::vector<std::string> Case::configured_analyses() const {
   if (sph) analyses.push_back("sph");
   if (srm) analyses.push_back("srm");
   if (footing) analyses.push_back("footing");
+  if (study) analyses.push_back("study");
   return analyses;
 }
 

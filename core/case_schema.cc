@@ -25,6 +25,7 @@ std::vector<KeySpec> core_schema_keys() {
       unit(at_least(key("materials.cohesion", K::number, "Effective cohesion c'. Needed by LEM, FE and SPH stability analyses."), 0.0), "kPa"),
       unit(range(key("materials.friction_angle", K::number, "Effective friction angle phi'. Needed by LEM, FE and SPH stability analyses."), 0.0, true, 70.0, false), "deg"),
       unit(fallback(range(key("materials.dilatancy_angle", K::number, "Dilatancy angle psi (FE/SPH); must not exceed friction_angle."), 0.0, true, 70.0, false), 0.0), "deg"),
+      unit(fallback(range(key("materials.unsaturated_friction_angle", K::number, "phi_b: shear strength gained per unit of matric suction where the pore pressure is negative (Fredlund et al. 1978: tau = c' + sigma_n' tan(phi') + suction tan(phi_b)); LEM only, added to the slice base's cohesion. 0 ignores suction (conservative); typically 0.5 to 1 times friction_angle; must not exceed it."), 0.0, true, 70.0, false), 0.0), "deg"),
       unit(above(key("materials.youngs_modulus", K::number, "Young's modulus E (FE/SPH)."), 0.0), "kPa"),
       range(key("materials.poisson_ratio", K::number, "Poisson's ratio nu (FE/SPH)."), 0.0, false, 0.5, false),
       unit(above(key("materials.hydraulic_conductivity", K::number, "Saturated hydraulic conductivity k_sat (seepage)."), 0.0), "m/s"),
@@ -107,7 +108,7 @@ std::vector<KeySpec> core_schema_keys() {
 
 std::vector<KeySpec> declare_schema() {
   std::vector<KeySpec> schema = core_schema_keys();
-  for (auto&& part : {seepage_schema_keys(), srm_schema_keys(), sph_schema_keys()})
+  for (auto&& part : {seepage_schema_keys(), srm_schema_keys(), sph_schema_keys(), study_schema_keys()})
     schema.insert(schema.end(), part.begin(), part.end());
   return schema;
 }
@@ -157,6 +158,7 @@ const char* kind_name(ValueKind kind) {
     case ValueKind::string_list: return "an array of strings";
     case ValueKind::point: return "a point [x, y]";
     case ValueKind::point_list: return "an array of points [[x, y], ...]";
+    case ValueKind::number_list: return "an array of numbers";
     case ValueKind::number_pair: return "a pair of numbers [a, b]";
     case ValueKind::number_or_pair: return "a number or a pair [a, b]";
     case ValueKind::table: return "a table";

@@ -18,6 +18,7 @@ enum class ValueKind {
   string_list,   // ["a", "b"]
   point,         // [x, y]
   point_list,    // [[x, y], ...]
+  number_list,   // [a, b, c, ...], each in the key's range
   number_pair,   // [a, b]
   number_or_pair,  // q or [q1, q2]
   table,         // [name] or name = { ... }

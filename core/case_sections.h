@@ -9,6 +9,7 @@
 #include "core/seepage_settings.h"
 #include "core/sph_settings.h"
 #include "core/srm_settings.h"
+#include "core/study_settings.h"
 #include "core/toml_reader.h"
 
 namespace slopelab::core {
@@ -23,5 +24,14 @@ std::optional<FootingSettings> read_footing(const TableReader& top);
 
 std::vector<KeySpec> sph_schema_keys();  // [sph]
 std::optional<SphSettings> read_sph(const TableReader& top);
+
+std::vector<KeySpec> study_schema_keys();  // [study]
+// What [study] needs to know of the rest of the file for its rules.
+struct StudyContext {
+  bool has_lem = false, transient_seepage = false, has_rainfall = false;
+  bool water_from_seepage = false, has_sph = false, has_srm = false;
+  double end_time = 0.0;  // s, seepage.end_time (0: no seepage)
+};
+std::optional<StudySettings> read_study(const TableReader& top, const StudyContext& context);
 
 }  // namespace slopelab::core

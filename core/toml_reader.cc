@@ -267,6 +267,31 @@ std::optional<std::vector<std::string>> TableReader::string_list(const std::stri
   return ok ? std::optional(values) : std::nullopt;
 }
 
+std::optional<std::vector<double>> TableReader::number_list(const std::string& key) const {
+  const toml::node* node = find(key);
+  if (!node) return std::nullopt;
+  const toml::array* array = node->as_array();
+  if (!array) {
+    type_error(key, *node);
+    return std::nullopt;
+  }
+  std::vector<double> values;
+  bool ok = true;
+  for (const toml::node& element : *array) {
+    const auto value = element_number(key, element);
+    if (!value || !check_number(key, element, *value)) {
+      ok = false;
+      continue;
+    }
+    values.push_back(*value);
+  }
+  if (ok && values.empty()) {
+    diagnostics_->error(node->source(), key_path(key), "empty list (expected at least one number)");
+    ok = false;
+  }
+  return ok ? std::optional(values) : std::nullopt;
+}
+
 std::optional<std::vector<Point>> TableReader::point_list(const std::string& key) const {
   const toml::node* node = find(key);
   if (!node) return std::nullopt;

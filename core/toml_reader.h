@@ -60,6 +60,8 @@ class TableReader {
   std::optional<bool> boolean(const std::string& key) const;
   std::optional<std::vector<std::string>> string_list(const std::string& key) const;
   std::optional<std::vector<Point>> point_list(const std::string& key) const;
+  // Non-empty; every element a finite number within the key's range.
+  std::optional<std::vector<double>> number_list(const std::string& key) const;
   // [a, b] with a < b.
   std::optional<std::pair<double, double>> number_pair(const std::string& key) const;
   // q → (q, q); [a, b] → (a, b).

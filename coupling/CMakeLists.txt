@@ -1,5 +1,7 @@
 add_library(slopelab_coupling
   pore_pressure_source.cc
+  rainfall_study.cc
+  seepage_field_archive.cc
   slip_surface_comparison.cc
   verification.cc
 )

@@ -285,8 +285,62 @@ void add_flux(StepBalance& balance, double rate, double duration) {
 
 }  // namespace
 
+// Steady Picard through a thick, dry unsaturated zone (rain on a deep water
+// table) can cycle: K_r varies over orders of magnitude and nothing damps
+// the iteration. Pseudo-transient continuation (Kelley & Keyes 1998, SIAM J.
+// Numer. Anal. 35(2)) marches the transient equation with the boundary
+// conditions of `time` held fixed and steps that double while the Picard
+// iteration converges easily; the storage term regularises each solve, and
+// as the step grows the solution approaches the steady state. It is steady
+// when a step of at least 1e8 s (storage negligible against conduction over
+// any slope-sized domain) changes ψ by less than the tolerance; a last plain
+// steady solve from there polishes it.
+int RichardsSolver::solve_steady_by_continuation(double time) {
+  const core::SeepageSettings& settings = problem_.settings;
+  constexpr double steady_step = 1e8;  // s
+  constexpr int max_steps = 400;
+  double step = settings.initial_step;
+  int total_iterations = 0;
+  for (int k = 0; k < max_steps; ++k) {
+    old_pressure_head_ = pressure_head_;
+    std::vector<bool> fixed_before;
+    for (const BoundaryNode& node : boundary_nodes_) fixed_before.push_back(node.fixed);
+    // The rain is taken at `time`: solve_nonlinear reads it at the step's midpoint.
+    const int iterations = solve_nonlinear(time + 0.5 * step, step);
+    if (iterations < 0) {
+      pressure_head_ = old_pressure_head_;
+      for (std::size_t n = 0; n < boundary_nodes_.size(); ++n) boundary_nodes_[n].fixed = fixed_before[n];
+      step *= 0.5;
+      if (step < settings.min_step) return -1;
+      continue;
+    }
+    total_iterations += iterations;
+    double change = 0.0;
+    for (unsigned int i = 0; i < pressure_head_.size(); ++i)
+      change = std::max(change, std::abs(pressure_head_[i] - old_pressure_head_[i]));
+    if (step >= steady_step && change < settings.tolerance) break;
+    if (iterations <= settings.max_iterations / 3) step = std::min(2.0 * step, 1e3 * steady_step);
+    if (k == max_steps - 1) return -1;
+  }
+  const dealii::Vector<double> continued = pressure_head_;
+  const int polish = solve_nonlinear(time, 0.0);
+  if (polish < 0) {
+    // The continued state is steady to the tolerance already; keep it and
+    // its reactions (solve_nonlinear stored them at its last convergence).
+    pressure_head_ = continued;
+    const int check = solve_nonlinear(time + 0.5 * 1e3 * steady_step, 1e3 * steady_step);
+    return check < 0 ? -1 : total_iterations + check;
+  }
+  return total_iterations + polish;
+}
+
 int RichardsSolver::solve_steady(double time) {
-  const int iterations = solve_nonlinear(time, 0.0);
+  const dealii::Vector<double> start = pressure_head_;
+  int iterations = solve_nonlinear(time, 0.0);
+  if (iterations < 0) {
+    pressure_head_ = start;
+    iterations = solve_steady_by_continuation(time);
+  }
   if (iterations < 0) {
     std::ostringstream what;
     what << "the steady seepage solve did not converge in " << problem_.settings.max_iterations

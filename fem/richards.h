@@ -151,6 +151,9 @@ class RichardsSolver {
   void assemble_conductance(const dealii::Vector<double>& pressure_head);
   // Nonlinear solve of one step (step = 0: steady). Returns iterations or -1.
   int solve_nonlinear(double time, double step);
+  // Steady state by pseudo-transient continuation, when plain steady Picard
+  // fails: iterations in all, or -1.
+  int solve_steady_by_continuation(double time);
   void update_active_sets(double rain_intensity, const dealii::Vector<double>& reaction, bool& changed);
   double storage_of(unsigned int dof, double pressure_head) const;
   double capacity_of(unsigned int dof, double pressure_head) const;

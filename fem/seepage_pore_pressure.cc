@@ -81,6 +81,7 @@ struct SeepagePorePressure::Impl {
   std::vector<unsigned int> bucket_cells;
   std::vector<double> times;
   std::vector<std::vector<double>> values;
+  std::vector<std::array<core::Point, 4>> corners;  // as given, for saving the field
 
   // Cell containing p and its reference coordinates; -1 outside the mesh.
   int locate(const core::Point& p, double& xi, double& eta) const {
@@ -126,6 +127,7 @@ SeepagePorePressure::SeepagePorePressure(std::vector<std::array<core::Point, 4>>
   impl.degree = degree;
   impl.nodes_per_cell = (degree + 1) * (degree + 1);
   impl.water_unit_weight = water_unit_weight;
+  impl.corners = cells;
   double x_min = std::numeric_limits<double>::max(), y_min = x_min, x_max = -x_min, y_max = -x_min;
   for (const auto& corners : cells) {
     impl.maps.push_back(make_map(corners));
@@ -197,5 +199,15 @@ double SeepagePorePressure::pore_pressure(const core::Point& point, double time)
 bool SeepagePorePressure::time_dependent() const { return impl_->times.size() > 1; }
 std::size_t SeepagePorePressure::n_snapshots() const { return impl_->times.size(); }
 std::size_t SeepagePorePressure::n_cells() const { return impl_->maps.size(); }
+
+const std::vector<std::array<core::Point, 4>>& SeepagePorePressure::cells() const {
+  return impl_->corners;
+}
+int SeepagePorePressure::degree() const { return impl_->degree; }
+double SeepagePorePressure::water_unit_weight() const { return impl_->water_unit_weight; }
+double SeepagePorePressure::snapshot_time(std::size_t index) const { return impl_->times.at(index); }
+const std::vector<double>& SeepagePorePressure::snapshot_pressure_heads(std::size_t index) const {
+  return impl_->values.at(index);
+}
 
 }  // namespace slopelab::fem

@@ -40,6 +40,14 @@ class SeepagePorePressure final : public core::PorePressureField {
   std::size_t n_snapshots() const;
   std::size_t n_cells() const;
 
+  // What the field was built from, so that it can be saved and built again
+  // (a study's checkpoint, coupling/seepage_field_archive.h).
+  const std::vector<std::array<core::Point, 4>>& cells() const;
+  int degree() const;
+  double water_unit_weight() const;
+  double snapshot_time(std::size_t index) const;
+  const std::vector<double>& snapshot_pressure_heads(std::size_t index) const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

@@ -261,6 +261,30 @@ void CircleSearch::refine(SearchResult& search, const std::vector<Circle>& pool,
   }
 }
 
+void CircleSearch::refine_from_seeds(SearchResult& search, double scale) const {
+  if (options_.seeds.empty()) return;
+  SlipSurface scratch;
+  for (std::size_t m = 0; m < methods_.size(); ++m) {
+    MethodOutcome& outcome = search.outcomes[m];
+    auto objective = [&](const Circle& circle) {
+      if (!(circle.r > 0.0)) return infinity;
+      return fos(m, circle, scratch);
+    };
+    for (const Circle& seed : options_.seeds) {
+      if (!std::isfinite(objective(seed))) continue;
+      int used = 0;
+      const Circle found = nelder_mead(objective, seed, scale, 400, used);
+      search.circles_evaluated += used + 1;
+      const double value = objective(found);
+      if (!outcome.found || value < outcome.fos - 1e-12) {
+        outcome.found = true;
+        outcome.circle = found;
+        outcome.fos = fos(m, found, outcome.surface, &outcome.result);
+      }
+    }
+  }
+}
+
 SearchResult CircleSearch::single(const Circle& circle_in_case) const {
   Circle circle = circle_in_case;
   circle.x = geometry_.to_canonical_x(circle.x);
@@ -277,7 +301,9 @@ SearchResult CircleSearch::grid(const core::GridSearchSpec& spec) const {
   if (options_.refine) {
     const double spacing_x = spec.nx > 1 ? (spec.x_max - spec.x_min) / (spec.nx - 1) : 1.0;
     const double spacing_y = spec.ny > 1 ? (spec.y_max - spec.y_min) / (spec.ny - 1) : 1.0;
-    refine(search, circles, pool_fos, std::max(0.05, 0.5 * std::min(spacing_x, spacing_y)));
+    const double scale = std::max(0.05, 0.5 * std::min(spacing_x, spacing_y));
+    refine(search, circles, pool_fos, scale);
+    refine_from_seeds(search, scale);
   }
   return search;
 }
@@ -321,6 +347,7 @@ SearchResult CircleSearch::entry_exit(const core::EntryExitSpec& spec) const {
     const double spacing = std::max(spec.entry_max - spec.entry_min, spec.exit_max - spec.exit_min) /
                            std::max(1, spec.n - 1);
     refine(search, circles, pool_fos, std::max(0.05, 0.5 * spacing));
+    refine_from_seeds(search, std::max(0.05, 0.5 * spacing));
   }
   return search;
 }

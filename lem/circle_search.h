@@ -45,6 +45,10 @@ struct SearchOptions {
   MethodOptions solver;
   bool refine = true;
   int refine_starts = 3;
+  // Extra starts for the local refinement (canonical coordinates), e.g. the
+  // critical circle of the previous time of a study: a search re-run on a
+  // slowly changing water field then keeps following that minimum.
+  std::vector<Circle> seeds;
 };
 
 class CircleSearch {
@@ -72,6 +76,8 @@ class CircleSearch {
   std::vector<Circle> entry_exit_circles(const core::EntryExitSpec& spec) const;
   void refine(SearchResult& result, const std::vector<Circle>& starts_pool,
               const std::vector<std::vector<double>>& pool_fos, double scale) const;
+  // Nelder–Mead from each of options_.seeds, per method; keeps what improves.
+  void refine_from_seeds(SearchResult& result, double scale) const;
 
   const SliceGeometry& geometry_;
   SearchOptions options_;

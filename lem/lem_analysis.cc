@@ -40,13 +40,19 @@ std::string rejection_summary(const LemAnalysisResult& result) {
 }  // namespace
 
 LemAnalysisResult run_lem_analysis(const core::Case& c, const core::PorePressureField& water,
-                                   std::optional<double> time) {
+                                   std::optional<double> time,
+                                   const std::vector<Circle>& seed_circles) {
   const auto start = std::chrono::steady_clock::now();
   if (!c.lem) throw std::invalid_argument(c.path + ": no [lem] table");
   const core::LemSettings& lem = *c.lem;
   const SliceGeometry geometry(c.section, c.loads, water,
                                geometry_options(c, time.value_or(lem.time)));
-  const CircleSearch search(geometry, search_options(lem));
+  SearchOptions options = search_options(lem);
+  for (Circle seed : seed_circles) {
+    seed.x = geometry.to_canonical_x(seed.x);
+    options.seeds.push_back(seed);
+  }
+  const CircleSearch search(geometry, options);
   SearchResult found;
   switch (lem.search_kind) {
     case core::LemSettings::SearchKind::circle:

@@ -44,9 +44,12 @@ struct LemAnalysisResult {
 
 // Pore pressures are taken at `time` (default: the case's lem.time). Throws
 // NoAdmissibleCircle when no circle of the search is admissible for any method.
+// `seed_circles` (case coordinates) are extra starts of the local refinement
+// of a grid or entry–exit search (a study passes the previous critical circle).
 LemAnalysisResult run_lem_analysis(const core::Case& study_case,
                                    const core::PorePressureField& water,
-                                   std::optional<double> time = std::nullopt);
+                                   std::optional<double> time = std::nullopt,
+                                   const std::vector<Circle>& seed_circles = {});
 
 // The `lem` part of summary.json (DESIGN.md: a public interface).
 nlohmann::json to_json(const LemAnalysisResult& result);

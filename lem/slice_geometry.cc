@@ -105,6 +105,7 @@ SliceGeometry::SliceGeometry(const core::Section& section,
     unit_weights_.push_back(material.unit_weight);
     cohesions_.push_back(strength.cohesion);
     tan_phis_.push_back(std::tan(strength.friction_angle));
+    tan_phi_bs_.push_back(std::tan(material.unsaturated_friction_angle));
   }
   for (std::size_t j = 0; j < xs_.size(); ++j) ground_vertices_.push_back({xs_[j], levels_[0][j]});
   for (const core::SurfaceLoad& load : loads) {
@@ -304,8 +305,11 @@ void SliceGeometry::fill_slice(const Circle& circle, double x_left, double x_rig
   slice.cohesion = cohesions_[base_layer];
   slice.tan_phi = tan_phis_[base_layer];
   const double case_x = to_case_x(slice.base_x);
-  slice.pore_pressure =
-      std::max(0.0, water_.pore_pressure({case_x, slice.base_y}, options_.time));
+  const double pore_pressure = water_.pore_pressure({case_x, slice.base_y}, options_.time);
+  slice.pore_pressure = std::max(0.0, pore_pressure);
+  // Matric suction (u_a = 0) as apparent cohesion, Fredlund et al. (1978):
+  // c_app = c' + (u_a − u_w) tan φ_b; with φ_b = 0 suction is ignored.
+  if (pore_pressure < 0.0) slice.cohesion += -pore_pressure * tan_phi_bs_[base_layer];
 
   // External loads: vertical (surcharges, ponded water) and horizontal
   // (ponded water on a sloping top, seismic kh·W at the centroid).

@@ -88,6 +88,7 @@ class SliceGeometry {
   std::vector<double> unit_weights_;         // per layer, N/m3
   std::vector<double> cohesions_;            // per layer, Pa
   std::vector<double> tan_phis_;             // per layer
+  std::vector<double> tan_phi_bs_;           // per layer, tan(phi_b) for matric suction
   std::vector<core::Point> ground_vertices_;
   std::vector<LoadSegment> loads_;
 };

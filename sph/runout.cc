@@ -238,6 +238,7 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
   // the runout's time.
   solver.set_models(std::move(runout_models));
   if (options.pore_pressure) solver.set_pore_pressure(options.pore_pressure, 0.0);
+  solver.set_pore_pressure_at_initial_position(options.pore_pressure_carried);
   result.toe_direction = section.faces_left() ? -1 : +1;
   result.initial_toe = initial_toe(section, result.toe_direction);
   std::unique_ptr<SnapshotWriter> snapshots;

@@ -51,6 +51,9 @@ struct RunoutOptions {
   // the runout's time (t = 0 when the runout starts); during gravity loading
   // the field at t = 0. None: dry.
   std::shared_ptr<const core::PorePressureField> pore_pressure;
+  // The particles carry their pore water: u is evaluated at each particle's
+  // initial position (a study's runout after failure), not where it is now.
+  bool pore_pressure_carried = false;
   // Tests: throw RunoutInterrupted after writing this many checkpoints
   // (0: never), as a run killed right after a checkpoint would stop.
   int stop_after_checkpoints = 0;

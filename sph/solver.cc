@@ -348,7 +348,9 @@ void SphSolver<dim>::update_pore_pressures() {
   const std::size_t n = n_soil_ + n_boundary_;
 #pragma omp parallel for schedule(static) if (parallel_)
   for (long k = 0; k < static_cast<long>(n); ++k) {
-    const Vector<dim>& x = particles_.position[static_cast<std::size_t>(k)];
+    const Vector<dim>& x = settings_.pore_pressure_at_initial_position
+                               ? particles_.initial_position[static_cast<std::size_t>(k)]
+                               : particles_.position[static_cast<std::size_t>(k)];
     particles_.pore_pressure[static_cast<std::size_t>(k)] =
         field.pore_pressure(core::Point{x[0], x[dim - 1]}, time);
   }

@@ -66,6 +66,10 @@ struct SolverSettings {
   // effective stress; none: dry.
   std::shared_ptr<const core::PorePressureField> pore_pressure;
   double pore_pressure_time_offset = 0.0;  // s
+  // Evaluate the field at each particle's initial position instead: the
+  // particle carries its pore water as it moves (a study's runout after
+  // failure, coupling/study_pore_pressure.h).
+  bool pore_pressure_at_initial_position = false;
   // Below this many soil particles the loops run on one thread: a step of a
   // few thousand particles takes well under a millisecond, less than the
   // cost of waking and joining the threads six times per step (far less on
@@ -102,6 +106,9 @@ class SphSolver {
                          double time_offset = 0.0) {
     settings_.pore_pressure = std::move(field);
     settings_.pore_pressure_time_offset = time_offset;
+  }
+  void set_pore_pressure_at_initial_position(bool carried) {
+    settings_.pore_pressure_at_initial_position = carried;
   }
   // Local damping coefficient (seed 002; 0 = none): each acceleration
   // component is reduced by damping |a| against the velocity.

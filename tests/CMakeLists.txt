@@ -18,6 +18,7 @@ slopelab_test(test_core unit
   core/test_section.cc
   core/test_pore_pressure.cc
   core/test_case_errors.cc
+  core/test_study_case_errors.cc
   core/test_case_reading.cc
   core/test_output.cc
   core/test_docs.cc)
@@ -30,7 +31,26 @@ if(fem_tests)
 endif()
 slopelab_test(test_lem unit lem/test_methods.cc lem/test_slices.cc)
 slopelab_test(test_lem_verification integration lem/test_verification.cc)
-slopelab_test(test_coupling unit coupling/test_slip_comparison.cc)
+slopelab_test(test_coupling unit coupling/test_slip_comparison.cc coupling/test_rainfall_study.cc)
 slopelab_test(test_cli integration app/test_cli.cc)
+# The reduced rain study runs once (a ctest fixture); its tests read the folder.
+set(study_quick_folder ${CMAKE_BINARY_DIR}/test-output/study_quick)
+add_test(NAME study_quick_run
+         COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=1
+                 $<TARGET_FILE:slopelab> study ${PROJECT_SOURCE_DIR}/examples/rain-slope-quick.toml -q
+                 -o ${study_quick_folder})
+add_test(NAME study_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${study_quick_folder})
+set_tests_properties(study_quick_clean PROPERTIES FIXTURES_SETUP study_quick_clean LABELS integration)
+set_tests_properties(study_quick_run PROPERTIES FIXTURES_SETUP study_quick FIXTURES_REQUIRED study_quick_clean
+                     LABELS integration)
+add_executable(test_study app/test_study.cc)
+target_link_libraries(test_study PRIVATE slopelab_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_study PRIVATE
+  SLOPELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLOPELAB_EXECUTABLE="$<TARGET_FILE:slopelab>"
+  STUDY_QUICK_FOLDER="${study_quick_folder}")
+gtest_discover_tests(test_study PROPERTIES LABELS integration FIXTURES_REQUIRED study_quick
+                     DISCOVERY_TIMEOUT 60)
+add_dependencies(test_study slopelab)
 add_dependencies(test_cli slopelab)
 add_dependencies(test_lem_verification slopelab)

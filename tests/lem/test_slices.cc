@@ -209,3 +209,33 @@ TEST(LemSearch, EntryExitFindsTheGridMinimum) {
   EXPECT_NEAR(entry_exit.critical[0].fos, grid.critical[0].fos, 0.005 * grid.critical[0].fos);
   EXPECT_GT(entry_exit.circles_evaluated, 12 * 12 * 12);
 }
+
+TEST(LemWater, UniformSuctionWithPhiBEqualsTheApparentCohesion) {
+  // Fredlund et al. (1978): with suction s everywhere and φ_b, the strength
+  // is that of a dry soil with c + s tan φ_b; suction is ignored for φ_b = 0.
+  struct UniformSuction final : core::PorePressureField {
+    double pore_pressure(const core::Point&, double) const override { return -40e3; }
+  } suction;
+  const std::string surface = "[[20.0, 25.0], [30.0, 25.0], [50.0, 35.0], [70.0, 35.0]]";
+  const std::string search = "circle = { x = 30.0, y = 50.0, r = 25.5 }";
+  const double phi_b = 12.0;
+  const double apparent = 3.0 + 40.0 * std::tan(phi_b * M_PI / 180.0);  // kPa
+  core::Case with_suction = make_case(surface, "base = 20.0\n", search);
+  with_suction.section = core::Section(with_suction.section.surface().vertices(), 20.0, {{0, std::nullopt}},
+                                       [&] {
+                                         auto materials = with_suction.section.materials();
+                                         materials[0].unsaturated_friction_angle = phi_b * M_PI / 180.0;
+                                         return materials;
+                                       }());
+  const core::Case apparent_case = make_case(surface, "base = 20.0\n", search, apparent);
+  const core::Case ignored = make_case(surface, "base = 20.0\n", search);
+  core::Dry dry;
+  const auto a = lem::run_lem_analysis(with_suction, suction), b = lem::run_lem_analysis(apparent_case, dry);
+  const auto c = lem::run_lem_analysis(ignored, suction), d = lem::run_lem_analysis(ignored, dry);
+  for (std::size_t m = 0; m < a.critical.size(); ++m) {
+    // (the apparent cohesion goes through the case text with 6 digits)
+    EXPECT_NEAR(a.critical[m].fos, b.critical[m].fos, 1e-5 * b.critical[m].fos) << a.critical[m].method;
+    EXPECT_NEAR(c.critical[m].fos, d.critical[m].fos, 1e-12) << c.critical[m].method;
+    EXPECT_GT(a.critical[m].fos, d.critical[m].fos * 1.2) << a.critical[m].method;
+  }
+}

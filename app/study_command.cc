@@ -1,0 +1,101 @@
+#include "app/study_command.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+
+#include "app/figures.h"
+#include "app/runout_command.h"
+#include "app/section_json.h"
+#include "core/case.h"
+#include "core/output.h"
+#include "coupling/rainfall_study.h"
+#include "fem/seepage_analysis.h"
+
+namespace slopelab::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void print_summary(const core::Case& study_case, const coupling::StudyResult& result,
+                   const fs::path& folder, bool report_drawn) {
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << (study_case.title.empty() ? study_case.path : study_case.title) << "\n"
+            << "  FOS (" << result.methods.front() << ") " << result.initial_fos << " at the start, lowest "
+            << result.minimum_fos << " at t = " << std::setprecision(2) << result.minimum_fos_time / 3600.0
+            << " h\n";
+  if (result.failure_time)
+    std::cout << "  the slope fails (FOS < " << study_case.study->target_fos << ") at t = "
+              << *result.failure_time / 3600.0 << " h\n";
+  else
+    std::cout << "  the slope does not fail during the storm\n";
+  if (result.runout_status == "done" || result.runout_status == "resumed")
+    std::cout << std::setprecision(2) << "  runout: toe advance "
+              << result.runout.value("runout_distance", NAN) << " m, travel time "
+              << result.runout.value("travel_time", NAN) << " s\n";
+  else if (result.runout_status.rfind("failed", 0) == 0)
+    std::cout << "  runout " << result.runout_status << "\n";
+  for (const auto& warning : result.warnings) std::cout << "  warning: " << warning << "\n";
+  std::cout << "Report: " << (report_drawn ? (folder / "report.html").string() : std::string("not drawn (see the warning above)"))
+            << "\nResults in " << folder.string() << "/\n";
+}
+
+int run_study(const RunOptions& options, bool resume) {
+  const core::Case study_case = core::read_case(options.case_path);
+  if (!study_case.study)
+    throw core::CaseError({study_case.path +
+                           ":1:1: study: missing required table for `slopelab study` (expected a "
+                           "[study] table, see docs/case-file.md)"});
+  const fem::MpiSession mpi;
+  const fs::path folder = output_folder(options);
+  coupling::StudyOptions study_options;
+  study_options.folder = folder;
+  study_options.resume = resume;
+  const bool chatty = !options.quiet && !options.json;
+  if (chatty) study_options.log = [](const std::string& line) { std::cout << "  " << line << std::endl; };
+  const bool terminal = chatty && isatty(fileno(stderr));
+  if (terminal)
+    study_options.runout_progress = [](const sph::RunoutProgress& p) {
+      std::cerr << "\r    " << p.phase << ": t = " << std::fixed << std::setprecision(3) << p.time << " / "
+                << p.end_time << " s, " << std::setprecision(0) << p.steps_per_second << " steps/s   "
+                << std::defaultfloat << std::flush;
+    };
+  coupling::StudyResult result = coupling::run_rainfall_study(study_case, study_options);
+  if (terminal && result.runout_result) std::cerr << "\n";
+  if (result.runout_result) write_runout_outputs(study_case, *result.runout_result, folder / "runout", true);
+
+  nlohmann::json summary = core::summary_header("study", study_case.path, study_case.title, study_case.input_json);
+  summary["study"] = coupling::to_json(result);
+  summary["section"] = section_json(study_case);
+  core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+  const bool report_drawn = draw_figure("study_report.py", folder, options.quiet) == FigureStatus::drawn;
+  if (options.json)
+    std::cout << nlohmann::json{{"study", summary["study"]}}.dump(2) << "\n";
+  else if (!options.quiet)
+    print_summary(study_case, result, folder, report_drawn);
+  return 0;
+}
+
+}  // namespace
+
+void register_study_command(CLI::App& app, RunOptions& options, std::function<int(RunOptions&)>& run) {
+  CLI::App* command = app.add_subcommand(
+      "study", "Rainfall-triggered slope study: seepage -> FOS over time -> failure time -> runout, with a report");
+  command->add_option("case", options.case_path, "Case file (TOML, schema v1) with [study]")->required();
+  command->add_option("-o,--output", options.output_dir, "Result folder (default results/<case name>)");
+  auto resume = std::make_shared<bool>(false);
+  command->add_flag_function(
+      "--resume", [resume](std::int64_t count) { *resume = count > 0; },
+      "Continue an interrupted study in the result folder without redoing finished stages");
+  command->add_flag("--json", options.json, "Print the summary as JSON on stdout");
+  command->add_flag("-q,--quiet", options.quiet, "No progress or notes on the terminal");
+  command->callback([&run, resume] { run = [resume](RunOptions& opts) { return run_study(opts, *resume); }; });
+}
+
+}  // namespace slopelab::app

@@ -1,0 +1,39 @@
+#pragma once
+// [study] of the case file (issue 8): the rainfall-triggered slope study,
+// rain → seepage → FOS over time → time of failure → runout. Declared and
+// read in core/case_study.cc; docs/case-file.md lists every key.
+#include <string>
+#include <vector>
+
+namespace slopelab::core {
+
+struct StudySettings {
+  int source_line = 0;  // line of the [study] table, for messages
+
+  // LEM methods whose critical FOS is followed in time; empty = [lem] methods.
+  std::vector<std::string> methods;
+  // Times (s) of the stability analyses; empty = every stored seepage field
+  // (t = 0 and each seepage.output_interval).
+  std::vector<double> stability_times;
+  // Failure: the first time the FOS of the first method drops below this.
+  double target_fos = 1.0;
+  // After failure: SPH runout ([sph]) from the state at the failure time.
+  bool runout = true;
+  // What the runout's soil carries as pore pressure after failure (the
+  // seepage field lives on the undeformed section, the soil leaves it):
+  // frozen = each particle keeps the pore pressure it had at the failure
+  // time, at its initial position (undrained-like), decaying with
+  // dissipation_time when that is > 0; dry = none (drained, a lower bound on
+  // the mobility).
+  enum class RunoutWater { frozen, dry };
+  RunoutWater runout_water = RunoutWater::frozen;
+  double dissipation_time = 0.0;  // s, e-folding time of the frozen pore pressure; 0 = no decay
+  // Times (s) of the pore-pressure snapshots in the report; empty = the
+  // start, the failure time and the end.
+  std::vector<double> snapshot_times;
+  // Times (s) of FE strength-reduction analyses ([srm]) with the seepage
+  // pore pressures; empty = none.
+  std::vector<double> srm_times;
+};
+
+}  // namespace slopelab::core

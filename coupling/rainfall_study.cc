@@ -1,0 +1,503 @@
+#include "coupling/rainfall_study.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "core/output.h"
+#include "coupling/seepage_field_archive.h"
+#include "coupling/study_pore_pressure.h"
+#include "fem/seepage_analysis.h"
+#include "fem/strength_reduction.h"
+#include "lem/lem_analysis.h"
+
+namespace slopelab::coupling {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr int state_version = 1;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string format_time(double seconds) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2) << seconds / 3600.0 << " h";
+  return out.str();
+}
+
+// The stage record of a study folder (study_state.json): which stages are
+// done and their results, so that a resumed run picks up where it stopped.
+// It is keyed to the case's content: resuming with an edited case is refused.
+class StudyState {
+ public:
+  StudyState(fs::path folder, std::string case_key) : path_(folder / "study_state.json"), key_(std::move(case_key)) {
+    state_ = {{"version", state_version}, {"case_key", key_}, {"stages", nlohmann::json::object()}};
+  }
+
+  void load_for_resume() {
+    std::ifstream in(path_);
+    if (!in) return;  // nothing to resume: start afresh
+    nlohmann::json stored;
+    try {
+      in >> stored;
+    } catch (const nlohmann::json::exception& error) {
+      throw StudyError(path_.string() + ": unreadable study state (" + error.what() +
+                       "); delete it or run without --resume");
+    }
+    if (stored.value("version", 0) != state_version || stored.value("case_key", "") != key_)
+      throw StudyError(path_.string() +
+                       ": this folder holds a study of a different (or edited) case file; run without "
+                       "--resume to start again, or use another -o folder");
+    state_ = std::move(stored);
+  }
+
+  bool done(const std::string& stage) const {
+    return state_["stages"].contains(stage) && state_["stages"][stage].value("done", false);
+  }
+  nlohmann::json& stage(const std::string& name) {
+    auto& stages = state_["stages"];
+    if (!stages.contains(name)) stages[name] = {{"done", false}};
+    return stages[name];
+  }
+  void save() const { core::write_file_atomically(path_, state_.dump(1) + "\n"); }
+
+ private:
+  fs::path path_;
+  std::string key_;
+  nlohmann::json state_;
+};
+
+nlohmann::json to_json(const StabilityPoint& point) {
+  nlohmann::json circles = nlohmann::json::array();
+  for (std::size_t m = 0; m < point.circles.size(); ++m)
+    circles.push_back({{"x", point.circles[m].x}, {"y", point.circles[m].y}, {"r", point.circles[m].r},
+                       {"entry", {point.entries[m].x, point.entries[m].y}},
+                       {"exit", {point.exits[m].x, point.exits[m].y}}});
+  nlohmann::json fos = nlohmann::json::array();
+  for (double value : point.fos) fos.push_back(std::isfinite(value) ? nlohmann::json(value) : nlohmann::json());
+  return {{"time", point.time}, {"fos", fos}, {"circles", circles},
+          {"circles_evaluated", point.circles_evaluated}, {"elapsed_s", point.elapsed_s}};
+}
+
+StabilityPoint stability_point_from_json(const nlohmann::json& json) {
+  StabilityPoint point;
+  point.time = json.at("time").get<double>();
+  for (const auto& value : json.at("fos")) point.fos.push_back(value.is_number() ? value.get<double>() : nan);
+  for (const auto& circle : json.at("circles")) {
+    point.circles.push_back({circle.at("x").get<double>(), circle.at("y").get<double>(), circle.at("r").get<double>()});
+    point.entries.push_back({circle.at("entry")[0].get<double>(), circle.at("entry")[1].get<double>()});
+    point.exits.push_back({circle.at("exit")[0].get<double>(), circle.at("exit")[1].get<double>()});
+  }
+  point.circles_evaluated = json.value("circles_evaluated", 0L);
+  point.elapsed_s = json.value("elapsed_s", 0.0);
+  return point;
+}
+
+nlohmann::json to_json(const SrmPoint& point) {
+  return {{"time", point.time}, {"fos", point.fos}, {"stable_factor", point.stable_factor},
+          {"failing_factor", point.failing_factor}, {"trials", point.trials},
+          {"elapsed_s", point.elapsed_s}, {"failure", point.failure}};
+}
+
+SrmPoint srm_point_from_json(const nlohmann::json& json) {
+  SrmPoint point;
+  point.time = json.at("time").get<double>();
+  point.fos = json.at("fos").get<double>();
+  point.stable_factor = json.at("stable_factor").get<double>();
+  point.failing_factor = json.at("failing_factor").get<double>();
+  point.trials = json.at("trials").get<std::size_t>();
+  point.elapsed_s = json.at("elapsed_s").get<double>();
+  point.failure = json.value("failure", "");
+  return point;
+}
+
+// A study key for the state file: the case content (echoed input) hashed.
+std::string case_key(const core::Case& study_case) {
+  std::ostringstream out;
+  out << std::hex << std::hash<std::string>{}(study_case.input_json);
+  return out.str();
+}
+
+void log(const StudyOptions& options, const std::string& line) {
+  if (options.log) options.log(line);
+}
+
+// Stage 1: transient seepage from the case's initial state; the field is
+// saved for a resumed run.
+std::unique_ptr<fem::SeepagePorePressure> seepage_stage(const core::Case& study_case,
+                                                        const StudyOptions& options, StudyState& state,
+                                                        StudyResult& result) {
+  const fs::path folder = options.folder / "seepage";
+  const fs::path field_file = folder / "field.bin";
+  if (state.done("seepage") && fs::exists(field_file)) {
+    result.seepage = state.stage("seepage")["summary"];
+    result.stage_seconds["seepage"] = state.stage("seepage").value("elapsed_s", 0.0);
+    result.resumed_stages.push_back("seepage");
+    log(options, "seepage: resumed from " + field_file.string());
+    return load_seepage_field(field_file);
+  }
+  log(options, "seepage: transient FE seepage to " + format_time(study_case.seepage->end_time) + " ...");
+  const auto start = std::chrono::steady_clock::now();
+  fem::SeepageRunOptions run_options;
+  run_options.vtu_folder = folder;
+  fem::SeepageAnalysisResult seepage = fem::run_seepage_analysis(study_case, run_options);
+  nlohmann::json summary =
+      core::summary_header("seepage", study_case.path, study_case.title, study_case.input_json);
+  summary["seepage"] = fem::to_json(seepage);
+  core::write_file_atomically(folder / "mass_balance.csv", fem::mass_balance_csv(seepage));
+  core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+  if (seepage.failure)
+    throw StudyError("the seepage stage failed: " + *seepage.failure + " (partial results in " +
+                     folder.string() + ")");
+  save_seepage_field(*seepage.field, field_file);
+  const double elapsed = seconds_since(start);
+  result.seepage = summary["seepage"];
+  result.stage_seconds["seepage"] = elapsed;
+  auto& record = state.stage("seepage");
+  record["summary"] = result.seepage;
+  record["elapsed_s"] = elapsed;
+  record["done"] = true;
+  state.save();
+  std::ostringstream line;
+  line << "seepage: " << seepage.n_steps << " steps, " << seepage.n_dofs << " DOFs, "
+       << std::setprecision(3) << elapsed << " s";
+  log(options, line.str());
+  return std::move(seepage.field);
+}
+
+std::vector<double> stability_times(const core::StudySettings& study,
+                                    const fem::SeepagePorePressure& field) {
+  if (!study.stability_times.empty()) return study.stability_times;
+  std::vector<double> times;
+  for (std::size_t s = 0; s < field.n_snapshots(); ++s) times.push_back(field.snapshot_time(s));
+  return times;
+}
+
+StabilityPoint stability_at(const core::Case& lem_case, const core::PorePressureField& water, double time,
+                            const std::vector<lem::Circle>& seeds) {
+  StabilityPoint point;
+  point.time = time;
+  lem::LemAnalysisResult found;
+  try {
+    found = lem::run_lem_analysis(lem_case, water, time, seeds);
+  } catch (const lem::NoAdmissibleCircle& error) {
+    throw core::CaseError({error.what()});
+  }
+  for (const lem::CriticalCircle& critical : found.critical) {
+    const bool ok = critical.fos > 0.0;
+    point.fos.push_back(ok ? critical.fos : nan);
+    point.circles.push_back(ok ? critical.circle : lem::Circle{nan, nan, nan});
+    point.entries.push_back(ok ? critical.entry : core::Point{nan, nan});
+    point.exits.push_back(ok ? critical.exit : core::Point{nan, nan});
+  }
+  point.circles_evaluated = found.circles_evaluated;
+  point.elapsed_s = found.elapsed_s;
+  return point;
+}
+
+// Stage 2: the critical FOS at every stability time; each time is recorded
+// as it finishes.
+void stability_stage(const core::Case& study_case, const core::PorePressureField& water,
+                     const std::vector<double>& times, const StudyOptions& options, StudyState& state,
+                     StudyResult& result) {
+  core::Case lem_case = study_case;
+  lem_case.lem->methods = result.methods;
+  auto& record = state.stage("stability");
+  if (!record.contains("points")) record["points"] = nlohmann::json::array();
+  for (const auto& stored : record["points"]) result.stability.push_back(stability_point_from_json(stored));
+  if (!result.stability.empty()) result.resumed_stages.push_back("stability");
+  double elapsed = record.value("elapsed_s", 0.0);
+  for (std::size_t i = result.stability.size(); i < times.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<lem::Circle> seeds;
+    if (!result.stability.empty())
+      for (const lem::Circle& circle : result.stability.back().circles)
+        if (std::isfinite(circle.r)) seeds.push_back(circle);
+    StabilityPoint point = stability_at(lem_case, water, times[i], seeds);
+    elapsed += seconds_since(start);
+    std::ostringstream line;
+    line << "stability: t = " << format_time(point.time);
+    for (std::size_t m = 0; m < result.methods.size(); ++m)
+      line << ", " << result.methods[m] << " " << std::fixed << std::setprecision(3) << point.fos[m];
+    log(options, line.str());
+    record["points"].push_back(to_json(point));
+    record["elapsed_s"] = elapsed;
+    state.save();
+    result.stability.push_back(std::move(point));
+  }
+  record["done"] = true;
+  state.save();
+  result.stage_seconds["stability"] = elapsed;
+}
+
+// Stage 3: when the first method's FOS crosses the target.
+void find_failure(const core::StudySettings& study, StudyResult& result) {
+  std::vector<double> times, fos;
+  for (const StabilityPoint& point : result.stability) {
+    times.push_back(point.time);
+    fos.push_back(point.fos.front());
+  }
+  result.initial_fos = fos.empty() ? nan : fos.front();
+  result.minimum_fos = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < fos.size(); ++i)
+    if (std::isfinite(fos[i]) && fos[i] < result.minimum_fos) {
+      result.minimum_fos = fos[i];
+      result.minimum_fos_time = times[i];
+    }
+  result.failure_time = crossing_time(times, fos, study.target_fos);
+  result.failed_at_start = !fos.empty() && std::isfinite(fos.front()) && fos.front() < study.target_fos;
+  if (result.failed_at_start)
+    result.warnings.push_back("the slope is below the target FOS already at the first stability time (" +
+                              std::to_string(fos.front()) + " < " + std::to_string(study.target_fos) +
+                              "): it fails before the rain matters");
+}
+
+// Stage 4: FE strength reduction at the chosen times.
+void srm_stage(const core::Case& study_case, const core::PorePressureField& water,
+               const StudyOptions& options, StudyState& state, StudyResult& result) {
+  const auto& times = study_case.study->srm_times;
+  if (times.empty()) return;
+  auto& record = state.stage("srm");
+  if (!record.contains("points")) record["points"] = nlohmann::json::array();
+  for (const auto& stored : record["points"]) result.srm.push_back(srm_point_from_json(stored));
+  if (!result.srm.empty()) result.resumed_stages.push_back("srm");
+  double elapsed = record.value("elapsed_s", 0.0);
+  for (std::size_t i = result.srm.size(); i < times.size(); ++i) {
+    log(options, "srm: FE strength reduction at t = " + format_time(times[i]) + " ...");
+    const auto start = std::chrono::steady_clock::now();
+    SrmPoint point;
+    point.time = times[i];
+    fem::SrmOptions srm_options;
+    srm_options.time = times[i];
+    try {
+      const fem::SrmResult srm = fem::run_strength_reduction(study_case, water, srm_options);
+      point.fos = srm.fos;
+      point.stable_factor = srm.stable_factor;
+      point.failing_factor = srm.failing_factor;
+      point.trials = srm.trials.size();
+    } catch (const fem::StrengthReductionFailure& error) {
+      point.failure = error.what();
+    }
+    point.elapsed_s = seconds_since(start);
+    elapsed += point.elapsed_s;
+    std::ostringstream line;
+    line << "srm: t = " << format_time(point.time) << ", FOS "
+         << (point.failure.empty() ? std::to_string(point.fos) : "not found: " + point.failure);
+    log(options, line.str());
+    record["points"].push_back(to_json(point));
+    record["elapsed_s"] = elapsed;
+    state.save();
+    result.srm.push_back(point);
+  }
+  record["done"] = true;
+  state.save();
+  result.stage_seconds["srm"] = elapsed;
+}
+
+// Stage 5: the SPH runout from the state at the failure time.
+void runout_stage(const core::Case& study_case, const fem::SeepagePorePressure& field,
+                  const StudyOptions& options, StudyState& state, StudyResult& result) {
+  const core::StudySettings& study = *study_case.study;
+  if (!study.runout) {
+    result.runout_status = "disabled";
+    return;
+  }
+  if (!result.failure_time) {
+    result.runout_status = "no failure";
+    return;
+  }
+  if (state.done("runout")) {
+    result.runout = state.stage("runout")["summary"];
+    result.runout_status = "resumed";
+    result.stage_seconds["runout"] = state.stage("runout").value("elapsed_s", 0.0);
+    result.resumed_stages.push_back("runout");
+    return;
+  }
+  log(options, "runout: SPH from the state at t = " + format_time(*result.failure_time) + " ...");
+  const auto start = std::chrono::steady_clock::now();
+  sph::RunoutOptions run_options;
+  run_options.progress = options.runout_progress;
+  run_options.snapshot_folder = options.folder / "runout" / "snapshots";
+  // SPH checkpoints (sph.checkpoint_interval): a resumed study continues an
+  // interrupted runout from its last one.
+  run_options.checkpoint_file = options.folder / "runout" / "checkpoint.bin";
+  run_options.resume = options.resume;
+  if (study.runout_water != core::StudySettings::RunoutWater::dry) {
+    // The field outlives the runout (it is the caller's).
+    run_options.pore_pressure = std::make_shared<StudyPorePressure>(field, *result.failure_time, study);
+    run_options.pore_pressure_carried = true;
+  }
+  try {
+    result.runout_result = sph::run_runout(study_case, run_options);
+  } catch (const core::CaseError&) {
+    throw;
+  } catch (const std::exception& error) {
+    result.runout_status = std::string("failed: ") + error.what();
+    result.warnings.push_back("the SPH runout did not finish: " + std::string(error.what()));
+    log(options, "runout: " + result.runout_status);
+    return;
+  }
+  const double elapsed = seconds_since(start);
+  result.runout = sph::to_json(*result.runout_result);
+  result.runout_status = "done";
+  result.stage_seconds["runout"] = elapsed;
+  auto& record = state.stage("runout");
+  record["summary"] = result.runout;
+  record["elapsed_s"] = elapsed;
+  record["done"] = true;
+  state.save();
+  std::ostringstream line;
+  line << "runout: " << std::setprecision(3) << result.runout_result->runout_distance
+       << " m toe advance, travel time " << result.runout_result->travel_time << " s, " << elapsed
+       << " s";
+  log(options, line.str());
+}
+
+std::string stability_csv(const StudyResult& result) {
+  std::vector<std::string> header{"time_s", "time_h"};
+  for (const std::string& method : result.methods)
+    for (const char* column : {"fos_", "centre_x_", "centre_y_", "radius_", "entry_x_", "exit_x_"})
+      header.push_back(column + method);
+  core::CsvTable table(header);
+  for (const StabilityPoint& point : result.stability) {
+    std::vector<double> row{point.time, point.time / 3600.0};
+    for (std::size_t m = 0; m < result.methods.size(); ++m) {
+      row.insert(row.end(), {point.fos[m], point.circles[m].x, point.circles[m].y, point.circles[m].r,
+                             point.entries[m].x, point.exits[m].x});
+    }
+    table.add_row(row);
+  }
+  return table.str();
+}
+
+// The hyetograph at 1000 times over the seepage run (the report draws it
+// with the water budget of seepage/mass_balance.csv).
+std::string hyetograph_csv(const core::RainfallSettings& rainfall, double end_time) {
+  core::CsvTable table({"time_s", "time_h", "intensity_mm_per_h"});
+  constexpr double mm_per_hour = 1e-3 / 3600.0;
+  constexpr int samples = 1000;
+  for (int i = 0; i <= samples; ++i) {
+    const double time = end_time * i / samples;
+    table.add_row(std::vector<double>{time, time / 3600.0, rainfall.intensity_at(time) / mm_per_hour});
+  }
+  return table.str();
+}
+
+}  // namespace
+
+std::optional<double> crossing_time(const std::vector<double>& times, const std::vector<double>& fos,
+                                    double target) {
+  double previous_time = nan, previous_fos = nan;
+  for (std::size_t i = 0; i < times.size() && i < fos.size(); ++i) {
+    if (!std::isfinite(fos[i])) continue;
+    if (fos[i] < target) {
+      if (!std::isfinite(previous_fos)) return times[i];
+      // Linear between the last time above the target and this one.
+      const double weight = (previous_fos - target) / (previous_fos - fos[i]);
+      return previous_time + weight * (times[i] - previous_time);
+    }
+    previous_time = times[i];
+    previous_fos = fos[i];
+  }
+  return std::nullopt;
+}
+
+std::string pore_pressure_snapshots_csv(const core::Section& section, const core::PorePressureField& water,
+                                        const std::vector<double>& times, int nx, int ny) {
+  std::vector<std::string> header{"x_m", "y_m"};
+  for (double time : times) {
+    std::ostringstream name;
+    name << "u_kpa_t" << std::setprecision(10) << time;
+    header.push_back(name.str());
+  }
+  core::CsvTable table(header);
+  double y_top = section.base();
+  for (const core::Point& vertex : section.surface().vertices()) y_top = std::max(y_top, vertex.y);
+  for (int j = 0; j < ny; ++j) {
+    const double y = section.base() + (y_top - section.base()) * j / (ny - 1);
+    for (int i = 0; i < nx; ++i) {
+      const double x = section.x_min() + (section.x_max() - section.x_min()) * i / (nx - 1);
+      std::vector<double> row{x, y};
+      const bool in_soil = y <= section.surface_elevation(x) + 1e-9;
+      for (double time : times) row.push_back(in_soil ? water.pore_pressure({x, y}, time) / 1e3 : nan);
+      table.add_row(row);
+    }
+  }
+  return table.str();
+}
+
+StudyResult run_rainfall_study(const core::Case& study_case, const StudyOptions& options) {
+  if (!study_case.study || !study_case.seepage || !study_case.rainfall || !study_case.lem)
+    throw core::CaseError({study_case.path +
+                           ":1:1: study: missing required table for `slopelab study` (expected [study] "
+                           "with [seepage], [rainfall] and [lem], see docs/case-file.md)"});
+  const core::StudySettings& study = *study_case.study;
+  StudyState state(options.folder, case_key(study_case));
+  if (options.resume) state.load_for_resume();
+  StudyResult result;
+  result.methods = study.methods.empty() ? study_case.lem->methods : study.methods;
+
+  const auto field = seepage_stage(study_case, options, state, result);
+  stability_stage(study_case, *field, stability_times(study, *field), options, state, result);
+  find_failure(study, result);
+  if (result.failure_time)
+    log(options, "failure: FOS (" + result.methods.front() + ") < " + std::to_string(study.target_fos) +
+                     " at t = " + format_time(*result.failure_time));
+  else
+    log(options, "failure: none (lowest FOS " + std::to_string(result.minimum_fos) + ")");
+  srm_stage(study_case, *field, options, state, result);
+  runout_stage(study_case, *field, options, state, result);
+
+  // What the report draws: the FOS series, the rain and the water budget,
+  // the pore pressures at the snapshot times.
+  result.snapshot_times = study.snapshot_times;
+  if (result.snapshot_times.empty()) {
+    result.snapshot_times.push_back(0.0);
+    if (result.failure_time && *result.failure_time > 0.0) result.snapshot_times.push_back(*result.failure_time);
+    if (study_case.seepage->end_time > result.snapshot_times.back())
+      result.snapshot_times.push_back(study_case.seepage->end_time);
+  }
+  core::write_file_atomically(options.folder / "stability.csv", stability_csv(result));
+  core::write_file_atomically(options.folder / "hyetograph.csv",
+                              hyetograph_csv(*study_case.rainfall, study_case.seepage->end_time));
+  core::write_file_atomically(options.folder / "pore_pressure_snapshots.csv",
+                              pore_pressure_snapshots_csv(study_case.section, *field,
+                                                          result.snapshot_times, 161, 81));
+  return result;
+}
+
+nlohmann::json to_json(const StudyResult& result) {
+  nlohmann::json json;
+  json["methods"] = result.methods;
+  nlohmann::json stability = nlohmann::json::array();
+  for (const StabilityPoint& point : result.stability) stability.push_back(to_json(point));
+  json["stability"] = stability;
+  auto number_or_null = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); };
+  json["initial_fos"] = number_or_null(result.initial_fos);
+  json["minimum_fos"] = number_or_null(result.minimum_fos);
+  json["minimum_fos_time"] = result.minimum_fos_time;
+  json["failure_time"] = result.failure_time ? nlohmann::json(*result.failure_time) : nlohmann::json();
+  json["failed_at_start"] = result.failed_at_start;
+  nlohmann::json srm = nlohmann::json::array();
+  for (const SrmPoint& point : result.srm) srm.push_back(to_json(point));
+  json["srm"] = srm;
+  json["runout_status"] = result.runout_status;
+  json["runout"] = result.runout;
+  json["snapshot_times"] = result.snapshot_times;
+  json["seepage"] = result.seepage;
+  json["stage_seconds"] = result.stage_seconds;
+  json["resumed_stages"] = result.resumed_stages;
+  json["warnings"] = result.warnings;
+  return json;
+}
+
+}  // namespace slopelab::coupling

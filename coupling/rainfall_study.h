@@ -1,0 +1,116 @@
+#pragma once
+// The rainfall-triggered slope study (`slopelab study`, [study]): the
+// product's main job, one stage after another on one case file:
+//
+//   1. seepage   — the FE seepage ([seepage], initial state from its
+//                  `initial` key, e.g. a steady solve for the initial water
+//                  table) under the [rainfall] hyetograph, transient; the
+//                  stored fields become a time-dependent pore-pressure field;
+//   2. stability — at each stability time the LEM critical FOS of every
+//                  study method with those pore pressures, the search re-run
+//                  and seeded with the previous critical circle;
+//   3. failure   — the first time the FOS of the first method drops below
+//                  study.target_fos (linear interpolation between times);
+//   4. srm       — optional FE strength reduction at study.srm_times;
+//   5. runout    — when the slope fails: the SPH runout from the state at the
+//                  failure time (what the soil carries as pore pressure:
+//                  study.runout_pore_pressure, docs/study.md).
+//
+// Every finished stage (and every stability time) is recorded in
+// DIR/study_state.json, the seepage field in DIR/seepage/field.bin, so that
+// `--resume` continues an interrupted study without redoing finished work.
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/case.h"
+#include "core/point.h"
+#include "fem/seepage_pore_pressure.h"
+#include "lem/slice_geometry.h"
+#include "sph/runout.h"
+
+namespace slopelab::coupling {
+
+// Raised for a study that cannot go on: a failed seepage, a resume of a
+// folder that belongs to another case. The message says which and why.
+class StudyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StudyOptions {
+  std::filesystem::path folder;  // results and stage state
+  bool resume = false;           // continue from DIR/study_state.json
+  // One line per stage event (start, end, each stability time).
+  std::function<void(const std::string&)> log;
+  // SPH progress (simulated time, steps/s) during the runout.
+  std::function<void(const sph::RunoutProgress&)> runout_progress;
+};
+
+struct StabilityPoint {
+  double time = 0.0;                 // s
+  std::vector<double> fos;           // per study method; NaN: no admissible circle
+  std::vector<lem::Circle> circles;  // per method, case coordinates
+  std::vector<core::Point> entries, exits;  // per method, on the ground
+  long circles_evaluated = 0;
+  double elapsed_s = 0.0;
+};
+
+struct SrmPoint {
+  double time = 0.0;  // s
+  double fos = 0.0, stable_factor = 0.0, failing_factor = 0.0;
+  std::size_t trials = 0;
+  double elapsed_s = 0.0;
+  std::string failure;  // non-empty: the analysis did not finish
+};
+
+struct StudyResult {
+  std::vector<std::string> methods;
+  nlohmann::json seepage;  // fem::to_json of the seepage stage
+  std::vector<StabilityPoint> stability;
+  double initial_fos = 0.0;   // first method at the first stability time
+  double minimum_fos = 0.0;   // first method, over all stability times
+  double minimum_fos_time = 0.0;
+  std::optional<double> failure_time;  // s, FOS = target_fos crossed
+  bool failed_at_start = false;        // FOS < target already at the first time
+  std::vector<SrmPoint> srm;
+  // "done", "resumed" (taken from an earlier run), "no failure", "disabled",
+  // or "failed: why".
+  std::string runout_status;
+  nlohmann::json runout;                   // sph::to_json, when done
+  std::optional<sph::RunoutResult> runout_result;  // when run now (for its files)
+  std::vector<double> snapshot_times;      // s, of the pore-pressure snapshots
+  nlohmann::json stage_seconds = nlohmann::json::object();  // wall time per stage
+  std::vector<std::string> resumed_stages;
+  std::vector<std::string> warnings;
+};
+
+// Runs (or resumes) the study of `study_case` ([study] present) into
+// options.folder: seepage/ (VTU series, mass_balance.csv, summary.json,
+// field.bin), stability.csv, pore_pressure_snapshots.csv, hyetograph.csv,
+// study_state.json; the runout's files are the caller's to write from
+// runout_result. Throws core::CaseError for input errors, StudyError when a
+// stage cannot be completed.
+StudyResult run_rainfall_study(const core::Case& study_case, const StudyOptions& options);
+
+// The `study` part of summary.json.
+nlohmann::json to_json(const StudyResult& result);
+
+// The FOS crossing: the first time the series (times, fos) drops below
+// `target`, linearly interpolated; none if it never does. NaN FOS values
+// are skipped.
+std::optional<double> crossing_time(const std::vector<double>& times,
+                                    const std::vector<double>& fos, double target);
+
+// u = pore_pressure at time t sampled on a regular grid over the section
+// (nx × ny points, NaN above the ground): the table the report draws.
+std::string pore_pressure_snapshots_csv(const core::Section& section,
+                                        const core::PorePressureField& water,
+                                        const std::vector<double>& times, int nx, int ny);
+
+}  // namespace slopelab::coupling

@@ -1,0 +1,137 @@
+// `slopelab study` end to end on the reduced rain example (CI size): the
+// stages against conservation and their own definitions, resume, and the
+// report opened in headless Chromium with every figure decoded.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "../test_support.h"
+
+using namespace slopelab::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string quick_case = std::string(SLOPELAB_SOURCE_DIR) + "/examples/rain-slope-quick.toml";
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The study run by the ctest fixture study_quick_run (tests/CMakeLists.txt):
+// it is the expensive part, done once for all these tests.
+const fs::path& study_folder() {
+  static const fs::path folder = [] {
+    const fs::path out = STUDY_QUICK_FOLDER;
+    if (!fs::exists(out / "summary.json")) {
+      // Run directly (outside ctest): the same command as the fixture.
+      fs::remove_all(out);
+      const auto run = run_slopelab("study " + quick_case + " -q -o " + out.string(), true);
+      EXPECT_EQ(run.status, 0) << run.output;
+    }
+    return out;
+  }();
+  return folder;
+}
+
+}  // namespace
+
+TEST(Study, TheSlopeFailsDuringTheStormAndTheFailureTimeIsTheCrossing) {
+  const nlohmann::json summary = read_json(study_folder() / "summary.json");
+  const nlohmann::json& study = summary["study"];
+  ASSERT_GE(study["stability"].size(), 3u);
+  // The FOS series of the first method, and its crossing of 1 computed here.
+  std::vector<double> times, fos;
+  for (const auto& point : study["stability"]) {
+    times.push_back(point["time"].get<double>());
+    fos.push_back(point["fos"][0].get<double>());
+  }
+  EXPECT_GT(fos.front(), 1.0) << "stable before the storm";
+  EXPECT_LT(*std::min_element(fos.begin(), fos.end()), 1.0) << "unstable during the storm";
+  double crossing = NAN;
+  for (std::size_t i = 1; i < fos.size(); ++i)
+    if (fos[i] < 1.0 && fos[i - 1] >= 1.0) {
+      crossing = times[i - 1] + (fos[i - 1] - 1.0) / (fos[i - 1] - fos[i]) * (times[i] - times[i - 1]);
+      break;
+    }
+  ASSERT_TRUE(study["failure_time"].is_number());
+  EXPECT_NEAR(study["failure_time"].get<double>(), crossing, 1e-6);
+  // The seepage conserves water (Celia's mixed form): cumulative balance.
+  EXPECT_LT(study["seepage"]["mass_balance"]["cumulative_relative_error"].get<double>(), 1e-4);
+}
+
+TEST(Study, WritesTheTablesTheReportDrawsFrom) {
+  const fs::path& out = study_folder();
+  for (const char* file : {"stability.csv", "hyetograph.csv", "pore_pressure_snapshots.csv", "study_state.json",
+                           "seepage/mass_balance.csv", "seepage/field.bin", "seepage/seepage.pvd",
+                           "report.html", "figures/fos.png", "figures/rain.png", "figures/pore_pressure.png",
+                           "figures/circles.png"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+}
+
+TEST(Study, ResumeContinuesWithoutRedoingFinishedStages) {
+  const fs::path& first = study_folder();
+  const fs::path second = fresh_folder("study_resume");
+  fs::copy(first, second, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  // An interrupted run: the last two stability times and the runout missing.
+  nlohmann::json state = read_json(second / "study_state.json");
+  auto& points = state["stages"]["stability"]["points"];
+  points.erase(points.end() - 2, points.end());
+  state["stages"]["stability"]["done"] = false;
+  state["stages"].erase("runout");
+  std::ofstream(second / "study_state.json") << state.dump(1);
+  fs::remove(second / "seepage" / "seepage.pvd");  // the seepage must not run again
+  const auto run = run_slopelab("study " + quick_case + " -q --resume -o " + second.string(), true);
+  ASSERT_EQ(run.status, 0) << run.output;
+  const nlohmann::json a = read_json(first / "summary.json")["study"], b = read_json(second / "summary.json")["study"];
+  EXPECT_FALSE(fs::exists(second / "seepage" / "seepage.pvd"));
+  const auto& resumed = b["resumed_stages"];
+  EXPECT_NE(std::find(resumed.begin(), resumed.end(), "seepage"), resumed.end());
+  EXPECT_NE(std::find(resumed.begin(), resumed.end(), "stability"), resumed.end());
+  ASSERT_EQ(a["stability"].size(), b["stability"].size());
+  for (std::size_t i = 0; i < a["stability"].size(); ++i)
+    EXPECT_NEAR(a["stability"][i]["fos"][0].get<double>(), b["stability"][i]["fos"][0].get<double>(), 1e-9) << i;
+  EXPECT_EQ(a["failure_time"], b["failure_time"]);
+}
+
+TEST(Study, ResumeRefusesAFolderOfAnotherCase) {
+  const fs::path folder = fresh_folder("study_other_case");
+  fs::copy(study_folder() / "study_state.json", folder / "study_state.json");
+  std::string text = read_text(quick_case);
+  text.replace(text.find("title = \""), 9, "title = \"edited ");
+  std::ofstream(folder / "case.toml") << text;
+  const auto run = run_slopelab("study " + (folder / "case.toml").string() + " -q --resume -o " + folder.string(), true);
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.output.find("different (or edited) case file"), std::string::npos) << run.output;
+}
+
+TEST(Study, ReportOpensInHeadlessChromiumWithEveryFigure) {
+  const fs::path report = study_folder() / "report.html";
+  ASSERT_TRUE(fs::exists(report));
+  const std::string html = read_text(report);
+  const std::regex image_tag("<img ");
+  const std::ptrdiff_t images =
+      std::distance(std::sregex_iterator(html.begin(), html.end(), image_tag), std::sregex_iterator());
+  EXPECT_GE(images, 4);
+  EXPECT_EQ(html.find("src=\"figures/"), std::string::npos) << "figures must be embedded";
+  ASSERT_TRUE(fs::exists("/usr/bin/chromium")) << "install Debian's chromium (scripts/install-deps.sh)";
+  const std::string command = "/usr/bin/chromium --headless --no-sandbox --disable-gpu --virtual-time-budget=10000 "
+                              "--dump-dom file://" + report.string() + " 2>/dev/null";
+  CommandResult dom;
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char buffer[65536];
+  std::size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) dom.output.append(buffer, n);
+  pclose(pipe);
+  std::smatch loaded;
+  ASSERT_TRUE(std::regex_search(dom.output, loaded, std::regex(R"(data-figures-loaded="(\d+)/(\d+)\")")))
+      << dom.output.substr(0, 400);
+  EXPECT_EQ(loaded[1].str(), loaded[2].str());
+  EXPECT_EQ(std::stol(loaded[2].str()), images);
+}
