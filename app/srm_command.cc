@@ -81,6 +81,7 @@ nlohmann::json srm_json(const core::Case& study_case, const fem::SrmResult& resu
           {"linear_solver", {{"lu_factorisations", result.linear_solver.factorisations}}},
           {"trials", trials},
           {"slip_line", slip},
+          {"slip_line_source", result.slip_line_source},
           {"warnings", result.warnings},
           {"elapsed_s", result.elapsed_s}};
 }

@@ -30,6 +30,7 @@ struct LoadState {
 // One attempted load increment (converged or not), for the log.
 struct IncrementLog {
   LoadState target;
+  double strength_factor = 1.0;  // F of the increment
   bool converged = false;
   int iterations = 0;
   double relative_residual = 0.0;  // ‖R‖ / ‖F_ext‖ at the last iteration
@@ -151,6 +152,9 @@ class ElastoplasticSolver {
     core::Point displacement;
   };
   std::vector<NodalDisplacement> nodal_displacements(bool failed_increment = false) const;
+  // The motion of the last converged increment: committed displacement
+  // minus the one committed before it.
+  std::vector<NodalDisplacement> last_increment_displacements() const;
   // displacement (vector), equivalent plastic strain and return zone per
   // cell, layer: VTU for ParaView, written atomically.
   void write_vtu(const std::filesystem::path& path, bool last_iterate = false) const;

@@ -84,11 +84,13 @@ class TrialRunner {
   // The nodal displacement increment of the failed increment (last
   // iterate minus committed): the mechanism whose moving mass the slip
   // surface bounds (fem/slip_line.h, extract_sliding_boundary).
-  std::vector<FieldSample> failure_motion() const {
-    std::vector<FieldSample> samples;
-    for (const auto& node : solver_->nodal_displacements(true))
-      samples.push_back({node.point, std::hypot(node.displacement.x, node.displacement.y)});
-    return samples;
+  std::vector<FieldSample> failure_motion() const { return magnitudes(solver_->nodal_displacements(true)); }
+  // The motion of the last converged increment (at the highest stable F of
+  // this trial): the fallback when the failed increment's last iterate,
+  // after Newton diverged, is dominated by a local mode and bounds no
+  // sliding mass.
+  std::vector<FieldSample> last_stable_motion() const {
+    return magnitudes(solver_->last_increment_displacements());
   }
 
   const ElastoplasticSolver& solver() const { return *solver_; }
@@ -96,6 +98,12 @@ class TrialRunner {
   const core::Point& crest() const { return crest_; }
 
  private:
+  static std::vector<FieldSample> magnitudes(const std::vector<ElastoplasticSolver::NodalDisplacement>& nodes) {
+    std::vector<FieldSample> samples;
+    for (const auto& node : nodes) samples.push_back({node.point, std::hypot(node.displacement.x, node.displacement.y)});
+    return samples;
+  }
+
   SrmTrial record(double factor, const LoadPathResult& path, Clock::time_point start) const {
     SrmTrial trial;
     trial.factor = factor;
@@ -106,6 +114,8 @@ class TrialRunner {
     trial.gravity_reached = path.reached.gravity;
     trial.failure = path.failure;
     if (!path.increments.empty()) trial.last_residuals = path.increments.back().residual_history;
+    for (const IncrementLog& increment : path.increments)
+      trial.path.push_back({increment.strength_factor, increment.converged, increment.iterations});
     trial.max_displacement = solver_->max_displacement(!trial.stable);
     trial.crest_displacement = trial.stable ? crest_displacement() : std::nan("");
     trial.elapsed_s = seconds_since(start);
@@ -144,7 +154,7 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
 
   double stable = 0.0, failing = 0.0;
   SrmTrial highest_stable, lowest_failing;
-  std::vector<FieldSample> failure_field;
+  std::vector<FieldSample> failure_field, last_stable_field;
   // Logs a trial and moves the bracket; true when stable.
   const auto account = [&](SrmTrial trial) {
     if (options.progress)
@@ -154,6 +164,14 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
                 << std::scientific << std::setprecision(3) << trial.max_displacement << " m, "
                 << std::fixed << std::setprecision(2) << trial.elapsed_s << " s\n"
                 << std::defaultfloat;
+    if (options.progress && trial.path.size() > 1) {
+      // F(iterations) per increment, × for one that did not converge.
+      std::cout << "    increments:";
+      for (const SrmTrial::Increment& increment : trial.path)
+        std::cout << " " << std::fixed << std::setprecision(4) << increment.factor << (increment.converged ? "" : "x")
+                  << "(" << increment.iterations << ")";
+      std::cout << std::defaultfloat << "\n";
+    }
     if (options.progress && !trial.stable && !trial.last_residuals.empty()) {
       std::cout << "    last increment, relative residual per iteration:";
       for (double r : trial.last_residuals) std::cout << " " << std::setprecision(2) << r;
@@ -168,6 +186,7 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
       failing = trial.factor;
       lowest_failing = trial;
       failure_field = runner.failure_motion();
+      last_stable_field = runner.last_stable_motion();
       if (options.vtu_folder) runner.solver().write_vtu(*options.vtu_folder / "srm_failure.vtu", true);
     }
     result.trials.push_back(trial);
@@ -227,7 +246,15 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
             "srm.fem.max_iterations, newton_tolerance and the mesh)";
     result.warnings.push_back(note.str());
   }
+  // The mass that moves in the failed increment (Griffiths & Lane 1999,
+  // Fig. 6); if that iterate, after Newton diverged, bounds no sliding mass,
+  // the motion of the last converged increment before it.
   result.slip_line = extract_sliding_boundary(study_case.section, failure_field);
+  if (result.slip_line.size() < 2) {
+    result.slip_line = extract_sliding_boundary(study_case.section, last_stable_field);
+    if (result.slip_line.size() >= 2)
+      result.slip_line_source = "the last converged increment (the failed increment's iterate bounds no sliding mass)";
+  }
   for (const SrmTrial& trial : result.trials) result.newton_iterations += trial.iterations;
   result.linear_solver = runner.solver().linear_solver_statistics();
   result.elapsed_s = seconds_since(start);

@@ -36,6 +36,14 @@ struct SrmTrial {
   double elapsed_s = 0.0;
   std::string failure;
   std::vector<double> last_residuals;  // ‖R‖ / ‖F‖ per Newton iteration of the last increment
+  // Every increment of the trial in order: its F, whether it converged
+  // and its Newton iterations (the path the cut-backs took).
+  struct Increment {
+    double factor = 0.0;
+    bool converged = false;
+    int iterations = 0;
+  };
+  std::vector<Increment> path;
 };
 
 struct SrmResult {
@@ -46,6 +54,7 @@ struct SrmResult {
   double displacement_jump = 0.0;  // crest displacement, highest stable / lowest stable trial
   core::Point crest;               // where the crest displacement is taken
   std::vector<core::Point> slip_line;  // lower boundary of the mass moving at failure (fem/slip_line.h)
+  std::string slip_line_source = "the failed increment";  // whose motion it bounds
   std::size_t n_cells = 0, n_dofs = 0;
   int newton_iterations = 0;                                  // all trials
   ElastoplasticSolver::LinearSolverStatistics linear_solver;  // all trials

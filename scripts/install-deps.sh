@@ -14,6 +14,12 @@ packages=(
   libeigen3-dev
   # sparse direct solvers (UMFPACK / CHOLMOD)
   libsuitesparse-dev
+  # an optimised BLAS/LAPACK behind the Debian alternatives: UMFPACK's LU
+  # spends most of its time in dgemm, and the reference BLAS that
+  # libblas3 provides made half of the FE strength-reduction time
+  # (docs/performance.md). Serial build: the ranks and OpenMP threads are
+  # ours to place, and a threaded BLAS inside them would oversubscribe.
+  libopenblas0-serial
   # section polygons, validation, constrained Delaunay meshing
   libcgal-dev
   # SPH snapshots and checkpoints: the OpenMPI HDF5 that deal.II links
