@@ -13,6 +13,7 @@
 #include "core/output.h"
 #include "coupling/pore_pressure_source.h"
 #include "fem/elastoplastic_session.h"
+#include "fem/seepage_analysis.h"
 #include "fem/strip_footing.h"
 #include "core/dry.h"
 #include "sph/strip_footing.h"
@@ -89,6 +90,8 @@ nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResu
       {"n_dofs", result.n_dofs},
       {"newton_iterations", result.newton_iterations},
       {"lu_factorisations", result.lu_factorisations},
+      {"linear_solver", result.linear_solver},
+      {"mpi_ranks", result.n_mpi_ranks},
       {"curve", curve},
       {"warnings", result.warnings},
       {"elapsed_s", result.elapsed_s}};
@@ -122,13 +125,16 @@ int run_footing(const RunOptions& options, const std::string& solver) {
   const fs::path folder = output_folder(options);
   const bool progress = !options.quiet && !options.json;
   nlohmann::json summary;
+  bool output_rank = true;
   if (solver == "sph") {
     summary = run_sph_footing(study_case, folder, progress, true);
   } else {
     const fem::ElastoplasticSession session;
+    output_rank = fem::is_output_rank();  // asked while MPI runs
     summary = run_fem_footing(study_case, folder, progress, true);
   }
   const nlohmann::json& footing = summary["footing"];
+  if (!output_rank) return 0;  // rank 0 prints (under mpirun)
   if (options.json) {
     std::cout << nlohmann::json{{"footing", footing}}.dump(2) << "\n";
   } else if (!options.quiet) {
@@ -153,11 +159,16 @@ nlohmann::json run_fem_footing(const core::Case& study_case, const fs::path& fol
   const auto water = coupling::make_pore_pressure_field(study_case);
   fem::FootingOptions footing_options;
   footing_options.vtu_path = folder / "footing_final.vtu";
-  footing_options.progress = progress;
+  // Under `mpirun -np N` every rank runs the footing on its share of the
+  // mesh and ends with the same curve; rank 0 prints and writes the tables
+  // and the figure (the VTU file is written by all ranks together).
+  const bool output_rank = fem::is_output_rank();
+  footing_options.progress = progress && output_rank;
   const fem::FootingResult result = fem::run_strip_footing(study_case, *water, footing_options);
   nlohmann::json summary = core::summary_header("footing", study_case.path, study_case.title, study_case.input_json);
   summary["footing"] = footing_json(study_case, result);
   summary["section"] = section_json(study_case);
+  if (!output_rank) return summary;
   core::write_file_atomically(folder / "footing_curve.csv", curve_csv(result, study_case.footing->width));
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   if (figure) draw_figure("plot_footing.py", folder, !progress);

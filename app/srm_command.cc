@@ -11,6 +11,7 @@
 #include "coupling/pore_pressure_source.h"
 #include "coupling/slip_surface_comparison.h"
 #include "fem/elastoplastic_session.h"
+#include "fem/seepage_analysis.h"
 #include "fem/strength_reduction.h"
 #include "lem/lem_analysis.h"
 #include "sph/snapshot_writer.h"
@@ -78,7 +79,8 @@ nlohmann::json srm_json(const core::Case& study_case, const fem::SrmResult& resu
           {"n_cells", result.n_cells},
           {"n_dofs", result.n_dofs},
           {"newton_iterations", result.newton_iterations},
-          {"linear_solver", {{"lu_factorisations", result.linear_solver.factorisations}}},
+          {"linear_solver", {{"method", result.linear_solver.method}, {"lu_factorisations", result.linear_solver.factorisations}}},
+          {"mpi_ranks", result.n_mpi_ranks},
           {"trials", trials},
           {"slip_line", slip},
           {"warnings", result.warnings},
@@ -316,7 +318,12 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const fs::path& folder,
   const auto water = coupling::make_pore_pressure_field(study_case);
   fem::SrmOptions srm_options;
   srm_options.vtu_folder = folder;
-  srm_options.progress = progress;
+  // Under `mpirun -np N` every rank runs the strength reduction on its
+  // share of the mesh (fem/elastoplastic_distributed.cc) and ends with the
+  // same result; rank 0 prints and writes the tables (the VTU files are
+  // written by all ranks together).
+  const bool output_rank = fem::is_output_rank();
+  srm_options.progress = progress && output_rank;
   const fem::SrmResult result = fem::run_strength_reduction(study_case, *water, srm_options);
   nlohmann::json summary = core::summary_header("srm", study_case.path, study_case.title, study_case.input_json);
   summary["srm"] = srm_json(study_case, result);
@@ -324,6 +331,7 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const fs::path& folder,
   summary["section"] = section_json(study_case);
   core::CsvTable slip({"x", "y"});
   for (const core::Point& point : result.slip_line) slip.add_row(std::vector<double>{point.x, point.y});
+  if (!output_rank) return summary;
   core::write_file_atomically(folder / "srm_trials.csv", trials_csv(result));
   core::write_file_atomically(folder / "slip_line.csv", slip.str());
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");

@@ -29,6 +29,8 @@ std::vector<KeySpec> fem_solver_keys(const std::string& table, const std::string
       fallback(range(key(table + ".max_iterations", K::integer, "Newton iterations per increment before it counts as not converged."), 2.0, true, 1000.0, true), defaults.max_iterations),
       choices(fallback_text(key(table + ".integration", K::string, "Gauss quadrature of the cells: full ((p+1) x (p+1) points), reduced (p x p, as Griffiths & Lane 1999 with 8-node quadrilaterals: fewer incompressibility constraints, but spurious zero-energy modes), or bbar (full, with the volumetric strain projected onto polynomials of degree p - 1 per cell, B-bar: no volumetric locking under isochoric or dilatant plastic flow and no spurious modes)."), "\"full\""),
               {"full", "reduced", "bbar"}),
+      choices(fallback_text(key(table + ".parallel", K::string, "Which FE solver runs: auto (the distributed one under mpirun -np N with N > 1, else the serial one), serial (one process: the whole mesh, UMFPACK; under mpirun every rank would repeat the run, so auto is the choice there), or distributed (p4est mesh, Trilinos matrix and vectors, MUMPS direct solver; also on one rank, the same computation as on N ranks up to round-off)."), "\"auto\""),
+              {"auto", "serial", "distributed"}),
   };
 }
 
@@ -44,6 +46,7 @@ FemSolverSettings read_fem_solver(const TableReader& parent) {
   settings.newton_tolerance = table->number("newton_tolerance").value_or(settings.newton_tolerance);
   settings.max_iterations = static_cast<int>(table->integer("max_iterations").value_or(settings.max_iterations));
   settings.integration = table->string("integration").value_or(settings.integration);
+  settings.parallel = table->string("parallel").value_or(settings.parallel);
   return settings;
 }
 

@@ -19,6 +19,10 @@ struct FemSolverSettings {
   double newton_tolerance = 1e-3;        // ‖R‖ / ‖F‖ (PLAXIS: 1e-2)
   int max_iterations = 30;               // Newton iterations per increment
   std::string integration = "full";      // Gauss (p+1)^2, or "reduced": p^2
+  // "auto": the distributed solver (p4est, Trilinos, MUMPS) under mpirun
+  // with more than one rank, else the serial one (UMFPACK); "serial" or
+  // "distributed" to choose (distributed on one rank: the same path as on N).
+  std::string parallel = "auto";
 };
 
 // The SPH part of [srm] ([srm.sph], issue 6): how a strength-reduction

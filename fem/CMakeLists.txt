@@ -30,7 +30,10 @@ target_sources(slopelab_fem PRIVATE
   constitutive_model.cc
   mohr_coulomb.cc
   drucker_prager_plane_strain.cc
+  elastoplastic_kernel.cc
+  elastoplastic_path.cc
   elastoplastic_solver.cc
+  elastoplastic_distributed.cc
   slip_line.cc
   strength_reduction.cc
   elastoplastic_session.cc

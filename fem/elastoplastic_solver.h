@@ -123,8 +123,11 @@ class ElastoplasticSolver {
   LoadPathResult reduce_strength(double strength_factor, int n_increments, double smallest_increment = 0.0);
   double strength_factor() const;  // F of the committed state
 
-  std::size_t n_cells() const;
-  std::size_t n_dofs() const;
+  std::size_t n_cells() const;  // in all (every rank)
+  std::size_t n_dofs() const;   // in all (every rank)
+  // MPI ranks the mesh is distributed over (1: the serial solver; the
+  // distributed one may run on one rank too, FemSolverSettings::parallel).
+  unsigned n_ranks() const;
   const LoadState& load() const;
   // Largest nodal displacement magnitude (m) of the committed state, or of
   // the last Newton iterate (after a failure).
@@ -140,10 +143,12 @@ class ElastoplasticSolver {
   // the tangent per step; solve_newton_step in the .cc).
   struct LinearSolverStatistics {
     long factorisations = 0;  // numeric LU factorisations
+    std::string method;       // "UMFPACK" (serial) or the distributed direct solver
   };
   LinearSolverStatistics linear_solver_statistics() const;
+  // Of the cells of this rank (every cell with the serial solver).
   std::vector<QuadraturePointState> quadrature_states(bool last_iterate = false) const;
-  // Position and displacement of every node: the committed displacement,
+  // Position and displacement of every node (on every rank): the committed displacement,
   // or (failed_increment) the last Newton iterate minus the committed one —
   // the motion of the increment that found no equilibrium.
   struct NodalDisplacement {
@@ -155,8 +160,11 @@ class ElastoplasticSolver {
   // cell, layer: VTU for ParaView, written atomically.
   void write_vtu(const std::filesystem::path& path, bool last_iterate = false) const;
 
- private:
+  // The discretisation behind the solver, serial or distributed
+  // (fem/elastoplastic_impl.h).
   struct Impl;
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 

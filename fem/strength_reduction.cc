@@ -138,9 +138,11 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
   result.crest = runner.crest();
   result.n_cells = runner.solver().n_cells();
   result.n_dofs = runner.solver().n_dofs();
+  result.n_mpi_ranks = runner.solver().n_ranks();
   if (options.progress)
     std::cout << "  FE strength reduction: " << result.n_cells << " cells, " << result.n_dofs << " DOFs, "
-              << settings.fem.model << ", degree " << settings.fem.degree << "\n";
+              << settings.fem.model << ", degree " << settings.fem.degree
+              << (result.n_mpi_ranks > 1 ? ", " + std::to_string(result.n_mpi_ranks) + " MPI ranks" : "") << "\n";
 
   double stable = 0.0, failing = 0.0;
   SrmTrial highest_stable, lowest_failing;

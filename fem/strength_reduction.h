@@ -47,6 +47,7 @@ struct SrmResult {
   core::Point crest;               // where the crest displacement is taken
   std::vector<core::Point> slip_line;  // lower boundary of the mass moving at failure (fem/slip_line.h)
   std::size_t n_cells = 0, n_dofs = 0;
+  unsigned n_mpi_ranks = 1;  // ranks the mesh was distributed over (1: serial solver)
   int newton_iterations = 0;                                  // all trials
   ElastoplasticSolver::LinearSolverStatistics linear_solver;  // all trials
   double elapsed_s = 0.0;

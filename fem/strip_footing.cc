@@ -101,6 +101,7 @@ FootingResult run_strip_footing(const core::Case& study_case, const core::PorePr
   ElastoplasticSolver solver(section, setup);
   result.n_cells = solver.n_cells();
   result.n_dofs = solver.n_dofs();
+  result.n_mpi_ranks = solver.n_ranks();
   if (options.progress)
     std::cout << "  FE strip footing: B = " << width << " m" << (result.half_model ? " (half model)" : "") << ", "
               << (settings.rough ? "rough" : "smooth") << ", " << result.n_cells << " cells, " << result.n_dofs
@@ -150,6 +151,7 @@ FootingResult run_strip_footing(const core::Case& study_case, const core::PorePr
       read_bearing_capacity(result.curve, width, settings.criterion, settings.settlement_ratio);
   if (options.vtu_path) solver.write_vtu(*options.vtu_path, false);
   result.lu_factorisations = solver.linear_solver_statistics().factorisations;
+  result.linear_solver = solver.linear_solver_statistics().method;
   result.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
   return result;
 }

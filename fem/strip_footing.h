@@ -47,6 +47,8 @@ struct FootingResult {
   bool reached_final_settlement = false;
   std::string stop_reason;  // when it did not
   std::size_t n_cells = 0, n_dofs = 0;
+  unsigned n_mpi_ranks = 1;  // ranks the mesh was distributed over (1: serial solver)
+  std::string linear_solver;  // UMFPACK (serial) or the distributed direct solver
   int newton_iterations = 0;  // gravity and settlement together
   long lu_factorisations = 0;  // numeric LU factorisations of the tangent (one per Newton step)
   double elapsed_s = 0.0;

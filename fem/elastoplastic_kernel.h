@@ -1,0 +1,136 @@
+#pragma once
+// The pieces of the elasto-plastic analysis (fem/elastoplastic_solver.cc,
+// equations (1)–(5) there) that do not depend on where the mesh and the
+// linear algebra live: the per-cell kernel (the quadrature-point stress
+// update, the local residual and consistent tangent, the B-bar projection
+// (4)), the external force of one cell, the constitutive models of the
+// layers and the local refinement test. The serial solver
+// (fem/elastoplastic_solver.cc, UMFPACK) and the distributed one
+// (fem/elastoplastic_distributed.cc, p4est + Trilinos) both assemble with
+// them, so that they solve the same discrete equations.
+#include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "fem/constitutive_model.h"
+#include "fem/elastoplastic_solver.h"
+
+namespace slopelab::fem {
+
+// B-bar (Hughes 1980; Nagtegaal, Parks & Rice 1974): the volumetric strain
+// θ = ε_xx + ε_yy at the quadrature points of a cell is replaced by its L2
+// projection Πθ onto the complete polynomials of degree p − 1 on the cell
+// (P1 for FE_Q(2): 1, x, y), the deviatoric part is kept,
+//   ε̄ = ε + ½ (Πθ − θ) I₂,   I₂ = e_x ⊗ e_x + e_y ⊗ e_y,                (4)
+// so that ε̄_zz = 0 (plane strain) and tr ε̄ = Πθ. Plastic flow ties the
+// volume change to the shear, ε̇_v = sin ψ |ε̇_1 − ε̇_3| (Mohr–Coulomb at
+// the limit state): with all (p+1)² Gauss points that is 9 constraints per
+// FE_Q(2) cell on about 8 free DoFs per cell of a large mesh, and the
+// element locks — it carries too much load, for ψ = 0 (isochoric) as for
+// ψ = φ (dilatant). The projection leaves dim P_{p−1} = 3 volumetric
+// constraints per cell (the Q2–P1disc pair, inf–sup stable: Boffi, Brezzi
+// & Fortin 2013 §8.6), and unlike p × p reduced integration it has no
+// spurious zero-energy modes. Residual and tangent use B̄ consistently:
+//   R_i = ∫ B̄_i : σ(ε̄) dΩ,   K_ij = ∫ B̄_i : D_alg : B̄_j dΩ,
+//   B̄_i = B_i + ½ (Π(div N_i) − div N_i) I₂.
+class VolumetricProjection {
+ public:
+  explicit VolumetricProjection(unsigned degree);
+
+  // For the cell of `values` (quadrature points, JxW, gradients): the
+  // projection matrix P(q, i) = Π(div N_i)(x_q) and the divergences
+  // div N_i(x_q), for the n_local shape functions of the displacement.
+  void reinit(const dealii::FEValues<2>& values, const dealii::FEValuesExtractors::Vector& displacement,
+              const dealii::Point<2>& centre, double diameter);
+
+  // Πθ at every quadrature point from θ at every quadrature point.
+  void project(const std::vector<double>& theta, const dealii::FEValues<2>& values,
+               std::vector<double>& projected) const;
+
+  // ½ (Π(div N_i) − div N_i) at x_q: the coefficient of I₂ in B̄_i − B_i.
+  double correction(unsigned q, unsigned i) const { return 0.5 * (projection_(q, i) - divergence_(q, i)); }
+
+ private:
+  std::vector<std::pair<unsigned, unsigned>> powers_;  // x^a y^b, a + b < degree
+  dealii::FullMatrix<double> basis_, divergence_, projection_, inverse_mass_;
+};
+
+// The trial state of the quadrature points of one cell (arrays of n_q).
+struct CellStates {
+  const PlasticHistory* committed_history;
+  PlasticHistory* trial_history;
+  StressTensor* trial_stress;
+  ReturnZone* trial_zone;
+};
+
+// One cell of (3): from the displacement gradients at its quadrature points,
+// the return mapping of every point (trial states) and the local −F_int and,
+// with_matrix, the consistent tangent ∫ B̄ᵀ D_alg B̄ dΩ.
+class CellKernel {
+ public:
+  CellKernel(const dealii::FESystem<2>& fe, unsigned n_q, unsigned degree, bool bbar);
+
+  // What the FEValues handed to assemble() must compute.
+  dealii::UpdateFlags update_flags() const;
+
+  // `fe_values` reinitialised on `cell`, `strains` (n_q) the symmetric
+  // displacement gradients there. Fills local_matrix (with_matrix) and
+  // local_rhs = −F_int of the cell; false when a stress update failed.
+  bool assemble(const dealii::FEValues<2>& fe_values, const dealii::Point<2>& centre, double diameter,
+                const std::vector<dealii::SymmetricTensor<2, 2>>& strains, const ConstitutiveModel& model,
+                const CellStates& states, bool with_matrix);
+
+  dealii::FullMatrix<double> local_matrix;
+  dealii::Vector<double> local_rhs;
+
+ private:
+  unsigned n_q_, n_local_;
+  bool bbar_;
+  VolumetricProjection projection_;
+  std::vector<double> theta_, projected_theta_;
+  std::vector<std::array<double, 3>> shape_voigt_, shape_stress_voigt_;
+};
+
+// F_ext of one cell at λ = 1 ((3): gravity, pore pressure, ponding and the
+// footing's surcharge on the ground) into `local`, and the position, weight
+// (JxW) and pore pressure (Pa, ≥ 0) of its quadrature points.
+struct CellQuadraturePoints {
+  core::Point* points;
+  double* weights;
+  double* pore_pressures;
+};
+void cell_external_force(const core::Section& section, const ElastoplasticSetup& setup,
+                         dealii::FEValues<2>& fe_values, dealii::FEFaceValues<2>& face_values,
+                         const dealii::DoFHandler<2>::active_cell_iterator& cell, dealii::Vector<double>& local,
+                         const CellQuadraturePoints& out);
+// What cell_external_force needs of its FEValues / FEFaceValues.
+dealii::UpdateFlags external_force_flags();
+dealii::UpdateFlags external_force_face_flags();
+
+// One constitutive model per layer, with the strength reduced by F.
+std::vector<std::unique_ptr<ConstitutiveModel>> build_layer_models(const core::Section& section,
+                                                                    const std::string& model,
+                                                                    double strength_factor);
+
+// Local refinement (RefinementZone): the cell centre lies within the
+// radius of the zone's segment.
+bool in_refinement_zone(const RefinementZone& zone, const dealii::Point<2>& centre);
+
+// Per-cell output fields of the VTU files from the states of its n_q
+// quadrature points: mean equivalent plastic strain, worst return zone,
+// layer, mean effective mean stress.
+struct CellFields {
+  float plastic_strain = 0.f, zone = 0.f, layer = 0.f, mean_stress = 0.f;
+};
+CellFields cell_fields(const QuadraturePointState* states, unsigned n_q);
+
+}  // namespace slopelab::fem

@@ -1,0 +1,152 @@
+// The load path of the elasto-plastic analysis (fem/elastoplastic_impl.h):
+// increments with cut-backs, Newton's method with a backtracking line
+// search in each, strength reduction — the algorithm of the header comment
+// of fem/elastoplastic_solver.cc, for the serial and the distributed
+// discretisation alike.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "fem/elastoplastic_impl.h"
+#include "fem/elastoplastic_kernel.h"
+
+namespace slopelab::fem {
+
+void ElastoplasticSolver::Impl::build_models(double strength_factor) {
+  model_factor = strength_factor;
+  layer_models = build_layer_models(section, setup.settings.model, strength_factor);
+}
+
+// give_up_after > 0: an increment that may still be halved is abandoned
+// when its relative residual is still ≥ 100 × tolerance after that many
+// iterations (hopeless: a halved one is cheaper than the rest of the
+// budget); the smallest increment always has the full max_iterations.
+IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target, int give_up_after) {
+  IncrementLog log;
+  log.target = target;
+  const int max_iterations = setup.settings.max_iterations;
+  const double tolerance = setup.settings.newton_tolerance;
+  restart_from_committed();
+  if (footing_active && target.settlement != committed_load.settlement && !footing_predictor(target))
+    return log;  // singular tangent
+  if (footing_active) set_footing_displacement(target.settlement);
+  double norm = assemble_iterate(target.gravity, true);
+  for (int iteration = 0;; ++iteration) {
+    const double scale = force_scale(target.gravity);
+    log.relative_residual = norm / scale;
+    log.residual_history.push_back(log.relative_residual);
+    log.iterations = iteration;
+    if (!std::isfinite(norm) || !trial_admissible) return log;
+    if (log.relative_residual <= tolerance) {
+      log.converged = true;
+      return log;
+    }
+    if (iteration == max_iterations) return log;
+    if (give_up_after > 0 && iteration >= give_up_after && log.relative_residual >= 100.0 * tolerance) return log;
+    if (!solve_newton_step()) return log;  // singular tangent: a mechanism has formed
+    // Backtracking line search on ‖R‖ (Armijo with c = 1e-4).
+    // Without a decrease, the best step tried is taken (the residual is only
+    // piecewise smooth where quadrature points switch between elastic and
+    // plastic, so no step may decrease it).
+    // The tangent is assembled with the full step only; a shorter step
+    // that is taken is assembled again with it.
+    double alpha = 1.0, trial_norm = 0.0, best_alpha = 1.0, best_norm = HUGE_VAL;
+    for (int backtrack = 0;; ++backtrack) {
+      trial_norm = assemble_trial(alpha, target.gravity, backtrack == 0);
+      if (std::isfinite(trial_norm) && trial_norm < best_norm) best_norm = trial_norm, best_alpha = alpha;
+      if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || backtrack == 4) break;
+      alpha *= 0.5;
+    }
+    if (best_alpha != alpha || alpha != 1.0) trial_norm = assemble_trial(best_alpha, target.gravity, true);
+    accept_trial();
+    norm = trial_norm;
+  }
+}
+
+// Follows a path from the committed state (fraction 0) to fraction 1 in
+// n_increments equal increments, each solved by solve_increment; an
+// increment that does not converge is halved, at most max_cutbacks
+// times. Commits every converged increment.
+// `smallest` (a fraction of the path) overrides the smallest increment
+// 1 / (n_increments 2^max_cutbacks) when positive.
+LoadPathResult ElastoplasticSolver::Impl::follow_path(int n_increments,
+                                                      const std::function<PathPoint(double)>& point_at,
+                                                      double smallest, int give_up_after) {
+  LoadPathResult result;
+  double fraction = 0.0;
+  double step = 1.0 / std::max(1, n_increments);
+  int max_cutbacks = setup.settings.max_cutbacks;
+  if (smallest > 0.0) max_cutbacks = std::max(0, static_cast<int>(std::ceil(std::log2(step / smallest) - 1e-9)));
+  smallest = step / std::pow(2.0, max_cutbacks);
+  while (fraction < 1.0 - 1e-12) {
+    const double next = std::min(1.0, fraction + step);
+    const PathPoint point = point_at(next);
+    if (point.strength_factor != model_factor) build_models(point.strength_factor);
+    const bool halvable = step > smallest * (1.0 + 1e-9);
+    IncrementLog log = solve_increment(point.load, halvable ? give_up_after : 0);
+    result.n_iterations += log.iterations;
+    result.increments.push_back(log);
+    if (log.converged) {
+      commit_iterate();
+      committed_load = point.load;
+      committed_factor = point.strength_factor;
+      fraction = next;
+      ++result.n_increments;
+      continue;
+    }
+    if (step <= smallest * (1.0 + 1e-9)) {
+      std::ostringstream why;
+      why << "no equilibrium at gravity factor " << point.load.gravity << ", settlement " << point.load.settlement
+          << " m, strength factor " << point.strength_factor << ": Newton "
+          << (trial_admissible ? "" : "(stress update failed) ") << "did not converge in " << log.iterations
+          << " iterations (relative residual " << log.relative_residual << ") at the smallest increment ("
+          << max_cutbacks << " cut-backs)";
+      result.failure = why.str();
+      result.reached = committed_load;
+      result.strength_factor = committed_factor;
+      result.failed_strength_factor = point.strength_factor;
+      return result;
+    }
+    step *= 0.5;
+    ++result.n_cutbacks;
+  }
+  result.converged = true;
+  result.reached = committed_load;
+  result.strength_factor = committed_factor;
+  return result;
+}
+
+LoadPathResult ElastoplasticSolver::Impl::advance(const LoadState& target, int n_increments) {
+  if (setup.footing && target.settlement > 0.0 && !footing_active) {
+    footing_active = true;
+    start_footing();
+  }
+  const LoadState start = committed_load;
+  const double factor = committed_factor;
+  return follow_path(n_increments, [&](double t) {
+    return PathPoint{{start.gravity + t * (target.gravity - start.gravity),
+                      start.settlement + t * (target.settlement - start.settlement)},
+                     factor};
+  });
+}
+
+LoadPathResult ElastoplasticSolver::Impl::reduce_strength(double target_factor, int n_increments,
+                                                          double smallest_increment) {
+  const LoadState load = committed_load;
+  const double start = committed_factor;
+  const double span = std::abs(target_factor - start);
+  return follow_path(
+      n_increments, [&](double t) { return PathPoint{load, start + t * (target_factor - start)}; },
+      smallest_increment > 0.0 && span > 0.0 ? smallest_increment / span : 0.0, strength_give_up_after);
+}
+
+void ElastoplasticSolver::Impl::reset(double strength_factor) {
+  build_models(strength_factor);
+  committed_factor = strength_factor;
+  footing_active = false;
+  footing_force = 0.0;
+  clear_state();
+  committed_load = {};
+}
+
+}  // namespace slopelab::fem
