@@ -103,4 +103,36 @@ if(SLOPELAB_MPIEXEC)
   set_tests_properties(sph_srm_mpi_cli_threads sph_srm_mpi_cli_2_ranks PROPERTIES FIXTURES_SETUP sph_srm_mpi_cli
                        FIXTURES_REQUIRED sph_srm_mpi_clean LABELS integration PROCESSORS 2 TIMEOUT 300)
   set_tests_properties(sph_srm_mpi_cli_compare PROPERTIES FIXTURES_REQUIRED sph_srm_mpi_cli LABELS integration)
+  # `mpirun -np 1` against `mpirun -np 2 slopelab srm|footing --solver fem`
+  # (issue 7): one rank runs the serial solver (UMFPACK), two the
+  # distributed one (p4est, Trilinos, MUMPS; fem/elastoplastic_distributed.cc);
+  # the FOS and every point of the footing curve must agree to 1e-6.
+  set(fem_mpi_folder ${CMAKE_BINARY_DIR}/test-output/fem_mpi)
+  add_test(NAME fem_mpi_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${fem_mpi_folder})
+  set_tests_properties(fem_mpi_clean PROPERTIES FIXTURES_SETUP fem_mpi_clean LABELS integration)
+  foreach(analysis srm footing)
+    if(analysis STREQUAL "srm")
+      set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/srm-gl-coarse.toml)
+    else()
+      set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/footing-undrained-coarse.toml)
+    endif()
+    foreach(ranks 1 2)
+      if(ranks EQUAL 1)
+        set(fem_mpi_test fem_${analysis}_mpi_cli_1_rank)
+      else()
+        set(fem_mpi_test fem_${analysis}_mpi_cli_${ranks}_ranks)
+      endif()
+      add_test(NAME ${fem_mpi_test}
+               COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+                       ${SLOPELAB_MPIEXEC} --oversubscribe -np ${ranks} $<TARGET_FILE:slopelab> ${analysis} --solver fem
+                       ${fem_mpi_case} -q -o ${fem_mpi_folder}/${analysis}_${ranks})
+      set_tests_properties(${fem_mpi_test} PROPERTIES FIXTURES_SETUP fem_${analysis}_mpi_cli
+                           FIXTURES_REQUIRED fem_mpi_clean LABELS integration PROCESSORS ${ranks} TIMEOUT 180)
+    endforeach()
+    add_test(NAME fem_${analysis}_mpi_cli_compare
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/check_fem_mpi_run.py ${analysis}
+                     ${fem_mpi_folder}/${analysis}_1 ${fem_mpi_folder}/${analysis}_2)
+    set_tests_properties(fem_${analysis}_mpi_cli_compare PROPERTIES FIXTURES_REQUIRED fem_${analysis}_mpi_cli
+                         LABELS integration)
+  endforeach()
 endif()
