@@ -17,7 +17,9 @@
 //    the order of the cell loop (step-42 keeps it per cell likewise);
 //  - the tangent (non-symmetric when ψ ≠ φ) is a Trilinos matrix solved by
 //    a distributed direct solver, MUMPS through Amesos (KLU where Trilinos
-//    lacks MUMPS), so that 1 and N ranks agree to round-off;
+//    lacks MUMPS), so that 1 and N ranks agree to round-off; as with
+//    ReusableUmfpack in the serial solver, the symbolic analysis of the fixed
+//    sparsity pattern is done once and only the numeric LU repeated;
 //  - every number the load path reads is reduced over the ranks (norms,
 //    the footing force (5), admissibility of the stress updates, the
 //    largest displacement), so that all ranks take the same decisions.
@@ -32,15 +34,15 @@
 #include <deal.II/fe/mapping_q1.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
-#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <Amesos.h>
+#include <Amesos_BaseSolver.h>
+#include <Epetra_LinearProblem.h>
 
 #include <algorithm>
 #include <cmath>
@@ -94,6 +96,10 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   std::vector<dealii::types::global_dof_index> footing_x_dofs, footing_y_dofs;
 
   dealii::TrilinosWrappers::SparseMatrix matrix;
+  // The direct solver on `matrix` (the same Epetra matrix throughout: its
+  // values change, its pattern does not), symbolic analysis kept.
+  Epetra_LinearProblem linear_problem;
+  std::unique_ptr<Amesos_BaseSolver> direct_solver;
   // Owned entries (the vectors of the serial solver, distributed).
   Vector external_force, external_force_condensed, rhs, raw_residual, solution, committed_solution, step, trial,
       footing_reference, footing_virtual_settlement;
@@ -331,21 +337,24 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     return true;
   }
 
-  // K δ = rhs by the distributed direct solver: a fresh factorisation of
-  // every tangent (Amesos redoes the symbolic analysis too). False when it
-  // fails or gives no finite step (K singular: a mechanism has formed).
+  // K δ = rhs by the distributed direct solver: the symbolic analysis
+  // (ordering) of the first tangent kept, a numeric LU of every tangent.
+  // False when the factorisation fails or gives no finite step (K
+  // singular: a mechanism has formed); MUMPS reports that on every rank.
   bool factorize_and_solve() {
     step = 0.0;
     ++n_factorisations;
-    try {
-      dealii::SolverControl control(1, 0.0);
-      dealii::TrilinosWrappers::SolverDirect direct(control,
-                                                    dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, solver_type));
-      direct.initialize(matrix);
-      direct.solve(step, rhs);
-    } catch (const std::exception&) {
-      return false;
+    if (!direct_solver) {
+      linear_problem.SetOperator(const_cast<Epetra_CrsMatrix*>(&matrix.trilinos_matrix()));
+      direct_solver.reset(Amesos().Create(solver_type, linear_problem));
+      if (!direct_solver) throw std::runtime_error("Trilinos Amesos has no " + solver_type);
+      if (direct_solver->SymbolicFactorization() != 0)
+        throw std::runtime_error(solver_type + ": symbolic analysis of the tangent failed");
     }
+    if (direct_solver->NumericFactorization() != 0) return false;
+    linear_problem.SetLHS(&step.trilinos_vector());
+    linear_problem.SetRHS(&rhs.trilinos_vector());
+    if (direct_solver->Solve() != 0) return false;
     return std::isfinite(step.l2_norm());
   }
 
