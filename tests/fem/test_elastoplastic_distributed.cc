@@ -1,0 +1,68 @@
+// The distributed elasto-plastic solver (fem/elastoplastic_distributed.cc:
+// p4est mesh, Trilinos, MUMPS) on one rank against the serial one
+// (UMFPACK): the same discrete equations and load path, so the same mesh,
+// the same FOS and the same footing curve to round-off. The 2-rank runs are
+// the CLI tests fem_srm_mpi_cli_* and fem_footing_mpi_cli_* (tests/CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/case.h"
+#include "core/dry.h"
+#include "fem/elastoplastic_session.h"
+#include "fem/strength_reduction.h"
+#include "fem/strip_footing.h"
+
+using namespace slopelab;
+
+TEST(DistributedElastoplastic, FootingCurveOnOneRankIsTheSerialOne) {
+  const fem::ElastoplasticSession session;
+  // Three refinement zones towards the edge: hanging nodes next to the footing.
+  core::Case study_case =
+      core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/footing-undrained-coarse.toml");
+  study_case.footing->steps = 8;
+  study_case.footing->settlement = 0.02;
+  study_case.footing->criterion = "settlement-ratio";
+  study_case.footing->settlement_ratio = 0.01;
+  const core::Dry dry;
+  study_case.footing->fem.parallel = "serial";
+  const fem::FootingResult serial = fem::run_strip_footing(study_case, dry, {});
+  study_case.footing->fem.parallel = "distributed";
+  const fem::FootingResult distributed = fem::run_strip_footing(study_case, dry, {});
+  EXPECT_EQ(serial.linear_solver, "UMFPACK");
+  EXPECT_EQ(distributed.linear_solver.rfind("Amesos", 0), 0u) << distributed.linear_solver;
+  EXPECT_EQ(distributed.n_mpi_ranks, 1u);
+  EXPECT_EQ(distributed.n_cells, serial.n_cells);
+  EXPECT_EQ(distributed.n_dofs, serial.n_dofs);
+  ASSERT_EQ(distributed.curve.size(), serial.curve.size());
+  for (std::size_t i = 0; i < serial.curve.size(); ++i) {
+    EXPECT_EQ(distributed.curve[i].settlement, serial.curve[i].settlement);
+    EXPECT_NEAR(distributed.curve[i].pressure, serial.curve[i].pressure,
+                1e-9 * std::max(1.0, std::abs(serial.curve[i].pressure)))
+        << i;
+    EXPECT_EQ(distributed.curve[i].iterations, serial.curve[i].iterations) << i;
+  }
+}
+
+TEST(DistributedElastoplastic, StrengthReductionOnOneRankIsTheSerialOne) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case = core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/srm-gl-coarse.toml");
+  const core::Dry dry;
+  study_case.srm->fem.parallel = "serial";
+  const fem::SrmResult serial = fem::run_strength_reduction(study_case, dry, {});
+  study_case.srm->fem.parallel = "distributed";
+  const fem::SrmResult distributed = fem::run_strength_reduction(study_case, dry, {});
+  EXPECT_EQ(distributed.n_cells, serial.n_cells);
+  EXPECT_EQ(distributed.fos, serial.fos);
+  ASSERT_EQ(distributed.trials.size(), serial.trials.size());
+  for (std::size_t i = 0; i < serial.trials.size(); ++i) {
+    EXPECT_EQ(distributed.trials[i].factor, serial.trials[i].factor) << i;
+    EXPECT_EQ(distributed.trials[i].stable, serial.trials[i].stable) << i;
+    EXPECT_NEAR(distributed.trials[i].max_displacement, serial.trials[i].max_displacement,
+                1e-8 * serial.trials[i].max_displacement)
+        << i;
+  }
+  // The slip line comes from the nodal displacements of the failed increment.
+  EXPECT_EQ(distributed.slip_line.size(), serial.slip_line.size());
+}
