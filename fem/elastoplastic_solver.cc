@@ -50,7 +50,9 @@
 //
 // Quadrature: Gauss (p+1)² by default, or p² (`integration = "reduced"`,
 // Griffiths & Lane's 8-node elements with 2 × 2 points), which does not lock
-// under isochoric plastic flow (φ = 0 Tresca footing).
+// under isochoric plastic flow (φ = 0 Tresca footing), or (p+1)² with the
+// volumetric strain projected, B-bar (`integration = "bbar"`, equation (4)
+// in fem/elastoplastic_kernel.h).
 //
 // Footing: a settlement increment starts with a predictor step whose
 // footing DoFs carry the increment as inhomogeneous constraints
