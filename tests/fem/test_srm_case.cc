@@ -80,6 +80,10 @@ TEST(SrmCase, UnknownModel) {
   expect_error("[srm]\n[srm.fem]\nmodel = \"cam-clay\"\n", 17, "srm.fem.model", "mohr-coulomb");
 }
 
+TEST(SrmCase, UnknownParallelChoice) {
+  expect_error("[srm]\n[srm.fem]\nparallel = \"mpi\"\n", 17, "srm.fem.parallel", "distributed");
+}
+
 TEST(SrmCase, UnknownKeyInFem) {
   expect_error("[srm]\n[srm.fem]\nmesh_sise = 1.0\n", 17, "srm.fem.mesh_sise", "did you mean 'mesh_size'?");
 }
