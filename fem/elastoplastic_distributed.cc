@@ -108,13 +108,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
 
   // Per quadrature point of the locally owned cells, in cell-loop order
   // (owned cell k, point q at k × n_q + q).
-  std::vector<std::size_t> cell_layer;
-  std::vector<double> pore_pressure;
-  std::vector<core::Point> q_points;
-  std::vector<double> q_weights;
-  std::vector<PlasticHistory> committed_history, trial_history;
-  std::vector<StressTensor> committed_stress, trial_stress;
-  std::vector<ReturnZone> committed_zone, trial_zone;
+  QuadraturePointStore points;
 
   unsigned rank() const { return dealii::Utilities::MPI::this_mpi_process(communicator); }
 
@@ -192,17 +186,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     dealii::SparsityTools::distribute_sparsity_pattern(pattern, owned, communicator, relevant);
     matrix.reinit(owned, owned, pattern, communicator);
 
-    const std::size_t n_points = triangulation.n_locally_owned_active_cells() * n_q;
-    committed_history.assign(n_points, {});
-    trial_history.assign(n_points, {});
-    committed_stress.assign(n_points, StressTensor());
-    trial_stress.assign(n_points, StressTensor());
-    committed_zone.assign(n_points, ReturnZone::elastic);
-    trial_zone.assign(n_points, ReturnZone::elastic);
-    pore_pressure.assign(n_points, 0.0);
-    q_points.assign(n_points, {});
-    q_weights.assign(n_points, 0.0);
-    cell_layer.assign(triangulation.n_locally_owned_active_cells(), 0);
+    points.resize(triangulation.n_locally_owned_active_cells(), n_q);
     assemble_external_force();
   }
 
@@ -219,10 +203,8 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     std::size_t k = 0;
     for (const auto& cell : dof_handler.active_cell_iterators()) {
       if (!cell->is_locally_owned()) continue;
-      const std::size_t first = k * n_q;
-      cell_layer[k++] = cell->material_id();
-      cell_external_force(section, setup, fe_values, face_values, cell, local,
-                          {&q_points[first], &q_weights[first], &pore_pressure[first]});
+      points.layer(k) = cell->material_id();
+      cell_external_force(section, setup, fe_values, face_values, cell, local, points.cell_points(k++));
       cell->get_dof_indices(dofs);
       external_force.add(dofs, local);
       constraints.distribute_local_to_global(local, dofs, external_force_condensed);
@@ -258,10 +240,8 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
       fe_values.reinit(cell);
       fe_values[displacement].get_function_symmetric_gradients(ghosted, strains);
       cell->get_dof_indices(dofs);
-      const std::size_t first = k * n_q;
-      const ConstitutiveModel& model = *layer_models[cell_layer[k++]];
-      if (!kernel.assemble(fe_values, cell->center(), cell->diameter(), strains, model,
-                           {&committed_history[first], &trial_history[first], &trial_stress[first], &trial_zone[first]},
+      const ConstitutiveModel& model = *layer_models[points.layer(k)];
+      if (!kernel.assemble(fe_values, cell->center(), cell->diameter(), strains, model, points.cell_states(k++),
                            with_matrix))
         admissible = false;
       for (unsigned i = 0; i < n_local; ++i) internal_force(i) = -kernel.local_rhs(i);
@@ -368,9 +348,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   void commit_iterate() override {
     previous_committed_solution = committed_solution;
     committed_solution = solution;
-    committed_history = trial_history;
-    committed_stress = trial_stress;
-    committed_zone = trial_zone;
+    points.commit();
     if (footing_active) footing_force = -(footing_virtual_settlement * raw_residual);  // (5), over all ranks
   }
 
@@ -381,12 +359,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     previous_committed_solution = 0.0;
     solution = 0.0;
     footing_reference = 0.0;
-    std::fill(committed_history.begin(), committed_history.end(), PlasticHistory{});
-    std::fill(trial_history.begin(), trial_history.end(), PlasticHistory{});
-    std::fill(committed_stress.begin(), committed_stress.end(), StressTensor());
-    std::fill(trial_stress.begin(), trial_stress.end(), StressTensor());
-    std::fill(committed_zone.begin(), committed_zone.end(), ReturnZone::elastic);
-    std::fill(trial_zone.begin(), trial_zone.end(), ReturnZone::elastic);
+    points.clear();
   }
 
   // --- results (collective: every rank calls them and gets the same answer,
@@ -434,17 +407,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   std::vector<QuadraturePointState> quadrature_states(bool last_iterate) const override {
-    std::vector<QuadraturePointState> states(q_points.size());
-    for (std::size_t i = 0; i < states.size(); ++i) {
-      states[i].point = q_points[i];
-      states[i].weight = q_weights[i];
-      states[i].layer = cell_layer[i / n_q];
-      states[i].stress = last_iterate ? trial_stress[i] : committed_stress[i];
-      states[i].equivalent_plastic_strain =
-          (last_iterate ? trial_history[i] : committed_history[i]).equivalent_plastic_strain;
-      states[i].zone = last_iterate ? trial_zone[i] : committed_zone[i];
-    }
-    return states;
+    return points.states(last_iterate);
   }
 
   // The owned nodes of every rank (the x and y DoFs of a node have the same

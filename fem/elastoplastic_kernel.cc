@@ -253,4 +253,56 @@ CellFields cell_fields(const QuadraturePointState* states, unsigned n_q) {
   return fields;
 }
 
+void QuadraturePointStore::resize(std::size_t n_cells, unsigned n_q) {
+  n_q_ = n_q;
+  const std::size_t n = n_cells * n_q;
+  cell_layer_.assign(n_cells, 0);
+  positions_.assign(n, {});
+  weights_.assign(n, 0.0);
+  pore_pressures_.assign(n, 0.0);
+  committed_history_.assign(n, {});
+  trial_history_.assign(n, {});
+  committed_stress_.assign(n, StressTensor());
+  trial_stress_.assign(n, StressTensor());
+  committed_zone_.assign(n, ReturnZone::elastic);
+  trial_zone_.assign(n, ReturnZone::elastic);
+}
+
+void QuadraturePointStore::commit() {
+  committed_history_ = trial_history_;
+  committed_stress_ = trial_stress_;
+  committed_zone_ = trial_zone_;
+}
+
+void QuadraturePointStore::clear() {
+  for (auto* history : {&committed_history_, &trial_history_})
+    std::fill(history->begin(), history->end(), PlasticHistory{});
+  for (auto* stress : {&committed_stress_, &trial_stress_}) std::fill(stress->begin(), stress->end(), StressTensor());
+  for (auto* zone : {&committed_zone_, &trial_zone_}) std::fill(zone->begin(), zone->end(), ReturnZone::elastic);
+}
+
+CellStates QuadraturePointStore::cell_states(std::size_t k) {
+  const std::size_t first = k * n_q_;
+  return {&committed_history_[first], &trial_history_[first], &trial_stress_[first], &trial_zone_[first]};
+}
+
+CellQuadraturePoints QuadraturePointStore::cell_points(std::size_t k) {
+  const std::size_t first = k * n_q_;
+  return {&positions_[first], &weights_[first], &pore_pressures_[first]};
+}
+
+std::vector<QuadraturePointState> QuadraturePointStore::states(bool last_iterate) const {
+  std::vector<QuadraturePointState> states(positions_.size());
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    states[i].point = positions_[i];
+    states[i].weight = weights_[i];
+    states[i].layer = cell_layer_[i / n_q_];
+    states[i].stress = last_iterate ? trial_stress_[i] : committed_stress_[i];
+    states[i].equivalent_plastic_strain =
+        (last_iterate ? trial_history_[i] : committed_history_[i]).equivalent_plastic_strain;
+    states[i].zone = last_iterate ? trial_zone_[i] : committed_zone_[i];
+  }
+  return states;
+}
+
 }  // namespace slopelab::fem

@@ -125,6 +125,43 @@ std::vector<std::unique_ptr<ConstitutiveModel>> build_layer_models(const core::S
 // radius of the zone's segment.
 bool in_refinement_zone(const RefinementZone& zone, const dealii::Point<2>& centre);
 
+// The state of the quadrature points of the cells one process assembles
+// (cell k of its cell loop, point q at k × n_q + q): the committed state
+// (the last converged increment) and the trial state (the current Newton
+// iterate), and the fixed data of each point. The serial and the
+// distributed solver both keep their points here, so that sizing, commit
+// and reset are written once.
+class QuadraturePointStore {
+ public:
+  // n_cells cells of n_q points, all unloaded (elastic, zero stress).
+  void resize(std::size_t n_cells, unsigned n_q);
+  // The trial state becomes the committed one (a converged increment).
+  void commit();
+  // Every point back to the unloaded state; the fixed data are kept.
+  void clear();
+
+  unsigned points_per_cell() const { return n_q_; }
+  std::size_t n_points() const { return positions_.size(); }
+  // The arrays of cell k for CellKernel::assemble and cell_external_force.
+  CellStates cell_states(std::size_t k);
+  CellQuadraturePoints cell_points(std::size_t k);
+  // The layer (material id) of cell k.
+  std::size_t& layer(std::size_t k) { return cell_layer_[k]; }
+  std::size_t layer(std::size_t k) const { return cell_layer_[k]; }
+  // Every point, committed or (last_iterate) trial.
+  std::vector<QuadraturePointState> states(bool last_iterate) const;
+
+ private:
+  unsigned n_q_ = 0;
+  std::vector<std::size_t> cell_layer_;
+  std::vector<core::Point> positions_;
+  std::vector<double> weights_;          // JxW (m² per metre)
+  std::vector<double> pore_pressures_;   // Pa, ≥ 0
+  std::vector<PlasticHistory> committed_history_, trial_history_;
+  std::vector<StressTensor> committed_stress_, trial_stress_;
+  std::vector<ReturnZone> committed_zone_, trial_zone_;
+};
+
 // Per-cell output fields of the VTU files from the states of its n_q
 // quadrature points: mean equivalent plastic strain, worst return zone,
 // layer, mean effective mean stress.

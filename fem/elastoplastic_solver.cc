@@ -225,14 +225,8 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   dealii::Vector<double> solution, committed_solution, step, trial;
   dealii::Vector<double> previous_committed_solution;  // before the last commit (last_increment_displacements)
 
-  std::vector<std::size_t> cell_layer;
-  std::vector<double> pore_pressure;  // Pa, per quadrature point, ≥ 0
-  std::vector<core::Point> q_points;
-  std::vector<double> q_weights;  // JxW per quadrature point (m²)
   // Per quadrature point, active_cell_index × n_q + q.
-  std::vector<PlasticHistory> committed_history, trial_history;
-  std::vector<StressTensor> committed_stress, trial_stress;
-  std::vector<ReturnZone> committed_zone, trial_zone;
+  QuadraturePointStore points;
 
   // --- set-up --------------------------------------------------------------
 
@@ -306,17 +300,7 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
                                            &trial})
       vector->reinit(dof_handler.n_dofs());
 
-    const std::size_t n_points = triangulation.n_active_cells() * n_q;
-    committed_history.assign(n_points, {});
-    trial_history.assign(n_points, {});
-    committed_stress.assign(n_points, StressTensor());
-    trial_stress.assign(n_points, StressTensor());
-    committed_zone.assign(n_points, ReturnZone::elastic);
-    trial_zone.assign(n_points, ReturnZone::elastic);
-    pore_pressure.assign(n_points, 0.0);
-    q_points.assign(n_points, {});
-    q_weights.assign(n_points, 0.0);
-    cell_layer.assign(triangulation.n_active_cells(), 0);
+    points.resize(triangulation.n_active_cells(), n_q);
     assemble_external_force();
   }
 
@@ -328,10 +312,9 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
     dealii::Vector<double> local(n_local);
     std::vector<dealii::types::global_dof_index> dofs(n_local);
     for (const auto& cell : dof_handler.active_cell_iterators()) {
-      const std::size_t first = cell->active_cell_index() * n_q;
-      cell_layer[cell->active_cell_index()] = cell->material_id();
+      points.layer(cell->active_cell_index()) = cell->material_id();
       cell_external_force(section, setup, fe_values, face_values, cell, local,
-                          {&q_points[first], &q_weights[first], &pore_pressure[first]});
+                          points.cell_points(cell->active_cell_index()));
       cell->get_dof_indices(dofs);
       for (unsigned i = 0; i < n_local; ++i) external_force(dofs[i]) += local(i);
     }
@@ -360,10 +343,9 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
       fe_values.reinit(cell);
       fe_values[displacement].get_function_symmetric_gradients(u, strains);
       cell->get_dof_indices(dofs);
-      const std::size_t first = cell->active_cell_index() * n_q;
-      const ConstitutiveModel& model = *layer_models[cell_layer[cell->active_cell_index()]];
-      if (!kernel.assemble(fe_values, cell->center(), cell->diameter(), strains, model,
-                           {&committed_history[first], &trial_history[first], &trial_stress[first], &trial_zone[first]},
+      const std::size_t k = cell->active_cell_index();
+      const ConstitutiveModel& model = *layer_models[points.layer(k)];
+      if (!kernel.assemble(fe_values, cell->center(), cell->diameter(), strains, model, points.cell_states(k),
                            with_matrix))
         trial_admissible = false;
       // F_ext is added globally below.
@@ -456,9 +438,7 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   void commit_iterate() override {
     previous_committed_solution = committed_solution;
     committed_solution = solution;
-    committed_history = trial_history;
-    committed_stress = trial_stress;
-    committed_zone = trial_zone;
+    points.commit();
     if (footing_active) {
       // Footing force by virtual work (5): F = −Σ_i v_i R_i with v the unit
       // virtual settlement. Summing R over the footing's own DoFs alone
@@ -477,12 +457,7 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
     previous_committed_solution = 0.0;
     solution = 0.0;
     footing_reference = 0.0;
-    std::fill(committed_history.begin(), committed_history.end(), PlasticHistory{});
-    std::fill(trial_history.begin(), trial_history.end(), PlasticHistory{});
-    std::fill(committed_stress.begin(), committed_stress.end(), StressTensor());
-    std::fill(trial_stress.begin(), trial_stress.end(), StressTensor());
-    std::fill(committed_zone.begin(), committed_zone.end(), ReturnZone::elastic);
-    std::fill(trial_zone.begin(), trial_zone.end(), ReturnZone::elastic);
+    points.clear();
   }
 
   // --- results -----------------------------------------------------------------
@@ -513,17 +488,7 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   std::vector<QuadraturePointState> quadrature_states(bool last_iterate) const override {
-    std::vector<QuadraturePointState> states(q_points.size());
-    for (std::size_t i = 0; i < states.size(); ++i) {
-      states[i].point = q_points[i];
-      states[i].weight = q_weights[i];
-      states[i].layer = cell_layer[i / n_q];
-      states[i].stress = last_iterate ? trial_stress[i] : committed_stress[i];
-      const PlasticHistory& history = last_iterate ? trial_history[i] : committed_history[i];
-      states[i].equivalent_plastic_strain = history.equivalent_plastic_strain;
-      states[i].zone = last_iterate ? trial_zone[i] : committed_zone[i];
-    }
-    return states;
+    return points.states(last_iterate);
   }
 
   std::vector<ElastoplasticSolver::NodalDisplacement> nodal_displacements(bool failed_increment) const override {
