@@ -113,6 +113,22 @@ FootingPlacement place_footing(const core::Case& study_case, const Particles<2>&
   return placement;
 }
 
+namespace {
+
+// The ground level under the footing in the particle model: where the top
+// row of the soil particles under it ends (place_footing's rule, on the
+// particles' present positions).
+double settled_ground_level(const SphSolver<2>& solver, const FootingPlacement& placement, double dx) {
+  const Particles<2>& particles = solver.particles();
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < solver.n_soil(); ++i)
+    if (particles.position[i][0] >= placement.x_min && particles.position[i][0] <= placement.x_max)
+      top = std::max(top, particles.position[i][1] + 0.5 * dx);
+  return std::isfinite(top) ? top : placement.bottom;
+}
+
+}  // namespace
+
 SphFootingResult run_sph_strip_footing(const core::Case& study_case,
                                        std::shared_ptr<const core::PorePressureField> water,
                                        const SphFootingOptions& options) {
@@ -152,25 +168,24 @@ SphFootingResult run_sph_strip_footing(const core::Case& study_case,
   result.half_model = placement.half_model;
   result.footing_x_min = placement.x_min;
   result.footing_x_max = placement.x_max;
-  result.footing_bottom = placement.bottom;
   result.model_width = placement.x_max - placement.x_min;
   result.dx = config.dx;
   result.smoothing_length = solver_settings.smoothing_length;
   result.sound_speed = solver_settings.sound_speed;
   result.stiffness_scale = scale;
-  RigidFooting<2> footing(Vector<2>(placement.centre - 0.5 * settings.width, placement.bottom),
-                          Vector<2>(placement.centre + 0.5 * settings.width, placement.top), config.dx,
-                          model.soil.density[0],
-                          settings.rough ? FootingInterface::rough : FootingInterface::smooth);
+  const double footing_density = model.soil.density[0];
 
-  // Rest under gravity, the footing held still (it carries no load yet).
+  // Rest under gravity without the footing: the ground is free, as in the
+  // FE's gravity step (fem/strip_footing.cc). A footing held still on the
+  // ground while the soil settled kept the soil under it from relaxing to
+  // a free surface (its boundary particles carry any stress of the soil
+  // next to them) and the curve started at 15-29 kPa on seed 002's sands,
+  // at -74 kPa (the soil hanging from it) on a stiff elastic layer.
   auto loading_models = config.loading_elastic ? scaled_models(run_case, "linear-elastic", false, scale)
                                                : scaled_models(run_case, config.model, true, scale);
   SphSolver<2> solver(std::move(model.soil), std::move(model.boundary), solver_settings, std::move(loading_models));
-  solver.attach_footing(std::move(footing));
   result.n_soil = solver.n_soil();
   result.n_boundary = solver.n_boundary();
-  result.n_footing = solver.n_footing();
   result.time_step = solver.time_step();
   const auto loading_start = Clock::now();
   auto report = [&](const std::string& phase, double settlement, double pressure, long steps, double seconds) {
@@ -217,6 +232,16 @@ SphFootingResult run_sph_strip_footing(const core::Case& study_case,
     result.loading.at_rest = true;  // weightless: the soil starts at rest, unstressed
   }
   result.loading_elapsed_s = seconds_since(loading_start);
+  // The footing placed on the ground where it came to rest: its base on the
+  // top of the settled particles under it.
+  const double bottom = settled_ground_level(solver, placement, config.dx);
+  result.footing_bottom = bottom;
+  solver.attach_footing(RigidFooting<2>(Vector<2>(placement.centre - 0.5 * settings.width, bottom),
+                                        Vector<2>(placement.centre + 0.5 * settings.width,
+                                                  bottom + (placement.top - placement.bottom)),
+                                        config.dx, footing_density,
+                                        settings.rough ? FootingInterface::rough : FootingInterface::smooth));
+  result.n_footing = solver.n_footing();
   result.particle_steps += static_cast<double>(solver.n_soil()) * result.loading.steps;
   std::unique_ptr<SnapshotWriter> snapshots;
   if (!options.snapshot_folder.empty()) {

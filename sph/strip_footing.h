@@ -1,9 +1,10 @@
 #pragma once
 // Strip-footing penetration by SPH (issue 7; seed 002 §3): the case's
 // section as soil particles ([sph]), a rigid footing of width B on the
-// ground (sph/rigid_footing.h, [footing] and [footing.sph]) held still
-// while the soil comes to rest under its weight (sph.initial_stress), then
-// pushed down at a constant speed with optional local damping. The bearing
+// ground (sph/rigid_footing.h, [footing] and [footing.sph]) placed on the
+// settled ground once the soil has come to rest under its weight
+// (sph.initial_stress; as the FE's gravity step with free footing nodes),
+// then pushed down at a constant speed with optional local damping. The bearing
 // pressure at each settlement is the soil's vertical reaction on the
 // footing particles over the footing width in the model (B / 2 in the
 // symmetric half model), averaged over each settlement increment

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include "../case_error_support.h"
@@ -126,4 +127,62 @@ TEST(SphFootingCase, FootingSitsOnTheTopRowOfTheParticles) {
   EXPECT_NEAR(placement.top, 1.15, 1e-9);
   EXPECT_DOUBLE_EQ(placement.x_min, 0.0);
   EXPECT_DOUBLE_EQ(placement.x_max, 0.5);
+}
+
+// With weight the soil comes to rest before the footing is placed on it, as
+// the FE leaves the footing's nodes free in its gravity step: the footing's
+// base lies on the settled ground (below the initial top, by about the
+// elastic settlement γ H² / (2 M) = 0.33 mm here), and the elastic
+// load-settlement line starts from zero pressure. A footing held still while
+// the soil settled carried the settling soil: on a stiff layer of seed 002's
+// loose sand its curve started at −74 kPa.
+TEST(SphFooting, FootingPlacedOnTheSettledGroundStartsFromZeroPressure) {
+  const std::string text = R"(title = "settled ground"
+[[materials]]
+name = "stiff"
+unit_weight = 18.0
+cohesion = 1.0e4
+friction_angle = 30.0
+youngs_modulus = 2.0e4
+poisson_ratio = 0.3
+[geometry]
+surface = [[0.0, 1.0], [0.25, 1.0], [1.0, 1.0]]
+base = 0.0
+[[geometry.layers]]
+material = "stiff"
+[sph]
+dx = 0.05
+gravity_loading = { elastic = false, max_time = 2.0 }
+[footing]
+width = 0.5
+settlement = 0.004
+steps = 4
+settlement_ratio = 0.004
+[footing.sph]
+speed = 0.01
+ramp_settlement = 0.001
+)";
+  const core::Case study_case = core::read_case_text(text, "case.toml");
+  const sph::SphFootingResult result = sph::run_sph_strip_footing(study_case, nullptr, {});
+  ASSERT_TRUE(result.reached_final_settlement) << result.stop_reason;
+  ASSERT_EQ(result.curve.size(), 5u);
+  // M = E (1 − ν) / ((1 + ν)(1 − 2ν)) = 26.9 MPa: γ H² / (2 M) = 0.33 mm.
+  EXPECT_LT(result.footing_bottom, 1.0 - 1e-4);
+  EXPECT_GT(result.footing_bottom, 1.0 - 1e-3);
+  // The line through the last three points (past the speed ramp) meets
+  // s = 0 near zero pressure.
+  double sum_s = 0.0, sum_q = 0.0, sum_ss = 0.0, sum_sq = 0.0;
+  for (std::size_t k = 2; k <= 4; ++k) {
+    const double s = result.curve[k].settlement, q = result.curve[k].pressure;
+    sum_s += s;
+    sum_q += q;
+    sum_ss += s * s;
+    sum_sq += s * q;
+  }
+  const double slope = (3.0 * sum_sq - sum_s * sum_q) / (3.0 * sum_ss - sum_s * sum_s);
+  const double intercept = (sum_q - slope * sum_s) / 3.0;
+  std::cout << "settled base " << result.footing_bottom << " m, slope " << slope / 1e5 << " kPa/cm, intercept "
+            << intercept / 1e3 << " kPa, q(4 mm) " << result.curve[4].pressure / 1e3 << " kPa\n";
+  EXPECT_GT(slope, 0.0);
+  EXPECT_LT(std::abs(intercept), 0.15 * result.curve[4].pressure);
 }
