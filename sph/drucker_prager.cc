@@ -8,12 +8,14 @@ namespace slopelab::sph {
 DruckerPrager::DruckerPrager(const DruckerPragerParameters& p)
     : shear_modulus_(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio))),
       bulk_modulus_(p.youngs_modulus / (3.0 * (1.0 - 2.0 * p.poisson_ratio))) {
-  // Seed 003 eq. 13 (plane strain).
+  // Seed 003 eq. 13 (plane strain), for the yield surface and, with ψ for
+  // φ, for the plastic potential (drucker_prager.h: not seed 003 eq. 14).
   const double tan_phi = std::tan(p.friction_angle);
   const double root = std::sqrt(9.0 + 12.0 * tan_phi * tan_phi);
   alpha_phi_ = tan_phi / root;
   k_c_ = 3.0 * p.cohesion / root;
-  sin_psi_ = std::sin(p.dilatancy_angle);
+  const double tan_psi = std::tan(p.dilatancy_angle);
+  alpha_psi_ = tan_psi / std::sqrt(9.0 + 12.0 * tan_psi * tan_psi);
 }
 
 double DruckerPrager::yield_function(const Tensor& stress) const {
@@ -26,7 +28,8 @@ StressUpdate DruckerPrager::update(const Tensor& stress, const Tensor& strain_ra
   const double G = shear_modulus_, K = bulk_modulus_;
   Tensor rate = jaumann_rotation_rate(stress, spin_rate) + elastic_stress_rate(strain_rate, G, K);
 
-  // Plastic flow from a stress on the yield surface (seed 003 eq. 15-16).
+  // Plastic flow from a stress on the yield surface (seed 003 eq. 15-16
+  // with 3 sin ψ replaced by α_ψ: drucker_prager.h).
   // "On the surface" allows for round-off: the corrections below leave the
   // stress exactly on it up to a relative 1e-9.
   const Tensor s = deviator(stress);
@@ -36,9 +39,9 @@ StressUpdate DruckerPrager::update(const Tensor& stress, const Tensor& strain_ra
   if (root_j2 > 0.0 && root_j2 - strength >= -tolerance) {
     const double numerator = 3.0 * alpha_phi_ * K * strain_rate.trace() +
                              G / root_j2 * (s.array() * strain_rate.array()).sum();
-    const double lambda_rate = numerator / (27.0 * alpha_phi_ * K * sin_psi_ + G);
+    const double lambda_rate = numerator / (9.0 * alpha_phi_ * alpha_psi_ * K + G);
     if (lambda_rate > 0.0) {
-      rate -= lambda_rate * (9.0 * K * sin_psi_ * Tensor::Identity() + G / root_j2 * s);
+      rate -= lambda_rate * (3.0 * K * alpha_psi_ * Tensor::Identity() + G / root_j2 * s);
       result.plastic_flow = true;
       result.plastic_multiplier = lambda_rate;
       // ė_p = λ̇ s / (2√J2) (deviatoric part of λ̇ ∂g/∂σ), so

@@ -5,10 +5,20 @@
 //   constants α_φ = tan φ / √(9 + 12 tan² φ),
 //             k_c = 3c / √(9 + 12 tan² φ)  (plane-strain match to
 //             Mohr–Coulomb, seed 003 eq. 13)
-//   potential g = √J2 + 3 I1 sin ψ                         (seed 003 eq. 14)
+//   potential g = √J2 + α_ψ I1,  α_ψ = tan ψ / √(9 + 12 tan² ψ)
 //   rate      σ̇ = ω̇σ − σω̇ + 2G ė + K ε̇_kk δ
-//                 − λ̇ (9 K sin ψ δ + G/√J2 s)               (seed 003 eq. 15)
-//   λ̇ = (3 α_φ K ε̇_kk + G/√J2 s:ε̇) / (27 α_φ K sin ψ + G)  (seed 003 eq. 16)
+//                 − λ̇ (3 K α_ψ δ + G/√J2 s)                 (seed 003 eq. 15)
+//   λ̇ = (3 α_φ K ε̇_kk + G/√J2 s:ε̇) / (9 α_φ α_ψ K + G)    (seed 003 eq. 16)
+// The seeds (002 eq. 9, 003 eq. 14-16, 004 eq. 1-4) print the potential
+// g = √J2 + 3 I1 sin ψ, hence 9 K sin ψ and 27 α_φ K sin ψ. That is not
+// associated at ψ = φ (3 sin φ is 9.4 α_φ at 31°), and in plane strain it
+// admits no steady plastic flow beyond ψ ≈ 11°: ε̇_zz = 0 with ε̇_zz^p =
+// λ̇ (3 sin ψ + s_zz / (2√J2)) needs |s_zz| = 6 sin ψ √J2, while |s_zz| ≤
+// (2/√3) √J2. A loose sand with ψ = φ = 31° threw its surface particles out
+// at 50-100 m/s within 0.5 s. α_ψ from ψ as α_φ from φ (eq. 13) is the
+// plane-strain match of the potential: ψ = φ is associated, ψ = 0 isochoric
+// (unchanged), and it is the potential of the FE's Drucker–Prager
+// (fem/drucker_prager_plane_strain.cc), so both solve the same model.
 // λ̇ is applied only when the stress is on the yield surface and λ̇ > 0.
 // The explicit update drifts off the surface, so two corrections follow
 // (Bui et al. 2008; reference/sph.md): tension cracking — where −α_φ I1 + k_c < 0 the
@@ -46,7 +56,7 @@ class DruckerPrager final : public ConstitutiveModel {
   double bulk_modulus_;
   double alpha_phi_;
   double k_c_;
-  double sin_psi_;
+  double alpha_psi_;
 };
 
 // Reads E, ν, c, φ, ψ of `material`; c / F and atan(tan φ / F), with ψ

@@ -123,13 +123,42 @@ TEST(DruckerPrager, ZeroDilatancyGivesNoPlasticVolumeChange) {
     if (psi == 0.0) {
       EXPECT_NEAR(change, elastic_change, 1e-9 * std::abs(elastic_change));
     } else {
-      // Plastic volumetric rate λ̇ · 9 sin ψ (∂g/∂σ_kk): I1 changes by −9 K sinψ λ̇ dt · 3 / 3.
-      const double plastic = -9.0 * model.bulk_modulus() * std::sin(psi * degree) *
-                             update.plastic_multiplier * dt * 3.0;
+      // Plastic volumetric rate λ̇ · 3 α_ψ (tr ∂g/∂σ, g = √J2 + α_ψ I1):
+      // I1 changes by −3 K · 3 α_ψ λ̇ dt.
+      const double tan_psi = std::tan(psi * degree);
+      const double alpha_psi = tan_psi / std::sqrt(9.0 + 12.0 * tan_psi * tan_psi);
+      const double plastic = -9.0 * model.bulk_modulus() * alpha_psi * update.plastic_multiplier * dt;
       EXPECT_NEAR(change, elastic_change + plastic, 1e-6 * std::abs(plastic));
       EXPECT_LT(change, elastic_change);
     }
   }
+}
+
+// ψ = φ is associated flow: the plastic part of the stress rate is
+// λ̇ D : ∂f/∂σ = λ̇ (3 K α_φ I + G s / √J2), normal to the yield surface in
+// the energy metric. (The seeds' potential 3 I1 sin ψ gives 9 K sin φ for
+// the isotropic part, 9.4 times too much at φ = 31°.)
+TEST(DruckerPrager, DilatancyEqualToFrictionIsAssociated) {
+  const DruckerPrager model(soil(0.1e3, 31.0, 31.0));
+  const double i1 = -300e3;
+  const double root_j2 = -model.alpha_phi() * i1 + model.k_c();
+  Tensor stress = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0);
+  stress(0, 1) = stress(1, 0) = root_j2;
+  Tensor rate = shear_rate(1e-2);
+  const double dt = 1e-7;
+  const StressUpdate update = model.update(stress, rate, Tensor::Zero(), dt);
+  ASSERT_TRUE(update.plastic_flow);
+  const double K = model.bulk_modulus(), G = model.shear_modulus();
+  const Tensor elastic_rate = 2.0 * G * (rate - rate.trace() / 3.0 * Tensor::Identity()) +
+                              K * rate.trace() * Tensor::Identity();
+  const Tensor plastic_rate = elastic_rate - (update.stress - stress) / dt;
+  const Tensor s = stress - stress.trace() / 3.0 * Tensor::Identity();
+  const Tensor normal = 3.0 * K * model.alpha_phi() * Tensor::Identity() + G / root_j2 * s;
+  const Tensor expected = update.plastic_multiplier * normal;
+  EXPECT_NEAR((plastic_rate - expected).norm(), 0.0, 1e-6 * expected.norm());
+  // The isotropic part in particular: 3 K α_φ λ̇ per diagonal entry.
+  EXPECT_NEAR(plastic_rate.trace() / 3.0, 3.0 * K * model.alpha_phi() * update.plastic_multiplier,
+              1e-6 * std::abs(expected.trace()));
 }
 
 TEST(DruckerPrager, TensionCrackingMovesToApex) {
