@@ -42,6 +42,14 @@ Tensor shear_rate(double rate) {
   return t;
 }
 
+// A stress on the yield surface of `model`: mean stress I1 / 3 and a pure
+// shear s_xy with √J2 = s_xy = −α_φ I1 + k_c.
+Tensor stress_on_surface(const DruckerPrager& model, double i1) {
+  Tensor t = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0);
+  t(0, 1) = t(1, 0) = -model.alpha_phi() * i1 + model.k_c();
+  return t;
+}
+
 }  // namespace
 
 TEST(DruckerPrager, PlaneStrainConstants) {
@@ -74,9 +82,8 @@ TEST(DruckerPrager, YieldWithPositiveMultiplierStaysOnSurface) {
   // A stress on the yield surface: p = −100 kPa mean, deviator chosen so
   // that √J2 = −α I1 + k_c.
   const double i1 = -300e3;
-  const double root_j2 = -model.alpha_phi() * i1 + model.k_c();
-  Tensor stress = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0);
-  stress(0, 1) = stress(1, 0) = root_j2;  // J2 = s_xy² for pure shear
+  const Tensor stress = stress_on_surface(model, i1);
+  const double root_j2 = stress(0, 1);  // J2 = s_xy² for pure shear
   ASSERT_NEAR(model.yield_function(stress), 0.0, 1e-6);
   const double dt = 1e-4;
   const StressUpdate update = model.update(stress, shear_rate(1e-2), Tensor::Zero(), dt);
@@ -95,9 +102,8 @@ TEST(DruckerPrager, YieldWithPositiveMultiplierStaysOnSurface) {
 TEST(DruckerPrager, UnloadingFromSurfaceIsElastic) {
   const DruckerPrager model(soil(5e3, 30.0, 0.0));
   const double i1 = -300e3;
-  const double root_j2 = -model.alpha_phi() * i1 + model.k_c();
-  Tensor stress = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0);
-  stress(0, 1) = stress(1, 0) = root_j2;
+  const Tensor stress = stress_on_surface(model, i1);
+  const double root_j2 = stress(0, 1);  // J2 = s_xy² for pure shear
   const StressUpdate update = model.update(stress, shear_rate(-1e-2), Tensor::Zero(), 1e-4);
   EXPECT_FALSE(update.plastic_flow);  // λ̇ < 0: no plastic term
   EXPECT_LT(update.stress(0, 1), root_j2);
@@ -110,9 +116,7 @@ TEST(DruckerPrager, ZeroDilatancyGivesNoPlasticVolumeChange) {
   for (double psi : {0.0, 10.0}) {
     const DruckerPrager model(soil(5e3, 30.0, psi));
     const double i1 = -300e3;
-    const double root_j2 = -model.alpha_phi() * i1 + model.k_c();
-    Tensor stress = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0);
-    stress(0, 1) = stress(1, 0) = root_j2;
+    const Tensor stress = stress_on_surface(model, i1);
     Tensor rate = shear_rate(1e-2);
     rate(0, 0) = 1e-4;  // a little extension: the stress moves along the surface
     const double dt = 1e-5;
@@ -141,9 +145,8 @@ TEST(DruckerPrager, ZeroDilatancyGivesNoPlasticVolumeChange) {
 TEST(DruckerPrager, DilatancyEqualToFrictionIsAssociated) {
   const DruckerPrager model(soil(0.1e3, 31.0, 31.0));
   const double i1 = -300e3;
-  const double root_j2 = -model.alpha_phi() * i1 + model.k_c();
-  Tensor stress = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0);
-  stress(0, 1) = stress(1, 0) = root_j2;
+  const Tensor stress = stress_on_surface(model, i1);
+  const double root_j2 = stress(0, 1);  // J2 = s_xy² for pure shear
   Tensor rate = shear_rate(1e-2);
   const double dt = 1e-7;
   const StressUpdate update = model.update(stress, rate, Tensor::Zero(), dt);
