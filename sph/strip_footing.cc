@@ -66,6 +66,18 @@ void check_level_ground(const core::Case& study_case, double x_min, double x_max
                         "the ground under the footing is not level (expected level ground under the footing)");
 }
 
+// The ground level under the footing in the particle model: where the top
+// row of the first n_soil particles with x in [x_min, x_max] ends (their
+// centres lie dx/2 below the ground they fill); −∞ if none lies there.
+double ground_level_under(const Particles<2>& particles, std::size_t n_soil, const FootingPlacement& placement,
+                          double dx) {
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < n_soil; ++i)
+    if (particles.position[i][0] >= placement.x_min && particles.position[i][0] <= placement.x_max)
+      top = std::max(top, particles.position[i][1] + 0.5 * dx);
+  return top;
+}
+
 }  // namespace
 
 FootingPlacement place_footing(const core::Case& study_case, const Particles<2>& soil, double dx,
@@ -101,10 +113,7 @@ FootingPlacement place_footing(const core::Case& study_case, const Particles<2>&
   // The footing's base on the soil particles' top under it: their centres
   // lie dx/2 below the ground they fill, so the base is where the top
   // row's particles end (the soil surface of the particle model).
-  double top = -INFINITY;
-  for (std::size_t i = 0; i < soil.size(); ++i)
-    if (soil.position[i][0] >= placement.x_min && soil.position[i][0] <= placement.x_max)
-      top = std::max(top, soil.position[i][1] + 0.5 * dx);
+  const double top = ground_level_under(soil, soil.size(), placement, dx);
   if (!std::isfinite(top))
     throw core::footing_error(study_case, line, "width",
                         "no soil particle lies under the footing (expected a width of at least one spacing dx)");
@@ -112,22 +121,6 @@ FootingPlacement place_footing(const core::Case& study_case, const Particles<2>&
   placement.top = top + sph.thickness * dx;
   return placement;
 }
-
-namespace {
-
-// The ground level under the footing in the particle model: where the top
-// row of the soil particles under it ends (place_footing's rule, on the
-// particles' present positions).
-double settled_ground_level(const SphSolver<2>& solver, const FootingPlacement& placement, double dx) {
-  const Particles<2>& particles = solver.particles();
-  double top = -INFINITY;
-  for (std::size_t i = 0; i < solver.n_soil(); ++i)
-    if (particles.position[i][0] >= placement.x_min && particles.position[i][0] <= placement.x_max)
-      top = std::max(top, particles.position[i][1] + 0.5 * dx);
-  return std::isfinite(top) ? top : placement.bottom;
-}
-
-}  // namespace
 
 SphFootingResult run_sph_strip_footing(const core::Case& study_case,
                                        std::shared_ptr<const core::PorePressureField> water,
@@ -234,7 +227,8 @@ SphFootingResult run_sph_strip_footing(const core::Case& study_case,
   result.loading_elapsed_s = seconds_since(loading_start);
   // The footing placed on the ground where it came to rest: its base on the
   // top of the settled particles under it.
-  const double bottom = settled_ground_level(solver, placement, config.dx);
+  const double settled = ground_level_under(solver.particles(), solver.n_soil(), placement, config.dx);
+  const double bottom = std::isfinite(settled) ? settled : placement.bottom;
   result.footing_bottom = bottom;
   solver.attach_footing(RigidFooting<2>(Vector<2>(placement.centre - 0.5 * settings.width, bottom),
                                         Vector<2>(placement.centre + 0.5 * settings.width,
