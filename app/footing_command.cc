@@ -89,6 +89,8 @@ nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResu
       {"n_cells", result.n_cells},
       {"n_dofs", result.n_dofs},
       {"newton_iterations", result.newton_iterations},
+      {"iteration", settings.fem.iteration},
+      {"elastic_iterations", result.elastic_iterations},
       {"lu_factorisations", result.lu_factorisations},
       {"linear_solver", result.linear_solver},
       {"mpi_ranks", result.n_mpi_ranks},

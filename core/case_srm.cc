@@ -26,7 +26,9 @@ std::vector<KeySpec> fem_solver_keys(const std::string& table, const std::string
       fallback(range(key(table + ".load_steps", K::integer, "Initial number of equal load increments."), 1.0, true, 1000.0, true), defaults.load_steps),
       fallback(range(key(table + ".max_cutbacks", K::integer, "How often a failed increment may be halved; failing at the smallest increment is non-convergence."), 0.0, true, 20.0, true), defaults.max_cutbacks),
       fallback(range(key(table + ".newton_tolerance", K::number, "Newton convergence: norm of the out-of-balance force over the norm of the external (or internal) force. Points near the yield surface switching between elastic and plastic make the residual only piecewise smooth, so much tighter values stall; PLAXIS uses 1e-2 (tolerated error)."), 0.0, false, 1e-2, true), defaults.newton_tolerance),
-      fallback(range(key(table + ".max_iterations", K::integer, "Newton iterations per increment before it counts as not converged."), 2.0, true, 1000.0, true), defaults.max_iterations),
+      fallback(range(key(table + ".max_iterations", K::integer, "Iterations (Newton or elastic-stiffness) per increment before it counts as not converged."), 2.0, true, 1000.0, true), defaults.max_iterations),
+      choices(fallback_text(key(table + ".iteration", K::string, "Nonlinear iteration of each increment: newton (consistent tangent, backtracking line search; fastest where it converges), elastic-stiffness (the initial-stiffness method with the elastic matrix factorised once, as PLAXIS's iterative procedure, Anderson-accelerated: slower, but its step is always defined), or newton-then-elastic (Newton until a step fails to reduce the out-of-balance force, then elastic-stiffness for the rest of the increment: for non-associated flow on nearly cohesionless soil, where the tangent is indefinite and apex points leave nodes without stiffness)."), "\"newton\""),
+              {"newton", "elastic-stiffness", "newton-then-elastic"}),
       choices(fallback_text(key(table + ".integration", K::string, "Gauss quadrature of the cells: full ((p+1) x (p+1) points), reduced (p x p, as Griffiths & Lane 1999 with 8-node quadrilaterals: fewer incompressibility constraints, but spurious zero-energy modes), or bbar (full, with the volumetric strain projected onto polynomials of degree p - 1 per cell, B-bar: no volumetric locking under isochoric or dilatant plastic flow and no spurious modes)."), "\"full\""),
               {"full", "reduced", "bbar"}),
       choices(fallback_text(key(table + ".parallel", K::string, "Which FE solver runs: auto (the distributed one under mpirun -np N with N > 1, else the serial one), serial (one process: the whole mesh, UMFPACK; under mpirun every rank would repeat the run, so auto is the choice there), or distributed (p4est mesh, Trilinos matrix and vectors, MUMPS direct solver; also on one rank, the same computation as on N ranks up to round-off)."), "\"auto\""),
@@ -45,6 +47,7 @@ FemSolverSettings read_fem_solver(const TableReader& parent) {
   settings.max_cutbacks = static_cast<int>(table->integer("max_cutbacks").value_or(settings.max_cutbacks));
   settings.newton_tolerance = table->number("newton_tolerance").value_or(settings.newton_tolerance);
   settings.max_iterations = static_cast<int>(table->integer("max_iterations").value_or(settings.max_iterations));
+  settings.iteration = table->string("iteration").value_or(settings.iteration);
   settings.integration = table->string("integration").value_or(settings.integration);
   settings.parallel = table->string("parallel").value_or(settings.parallel);
   return settings;

@@ -17,7 +17,9 @@ struct FemSolverSettings {
   int load_steps = 4;                    // initial load increments
   int max_cutbacks = 5;                  // halvings of a failed increment
   double newton_tolerance = 1e-3;        // ‖R‖ / ‖F‖ (PLAXIS: 1e-2)
-  int max_iterations = 30;               // Newton iterations per increment
+  int max_iterations = 30;               // iterations per increment
+  // "newton", "elastic-stiffness" or "newton-then-elastic" (fem/elastoplastic_path.cc)
+  std::string iteration = "newton";
   std::string integration = "full";      // Gauss (p+1)^2, or "reduced": p^2
   // "auto": the distributed solver (p4est, Trilinos, MUMPS) under mpirun
   // with more than one rank, else the serial one (UMFPACK); "serial" or

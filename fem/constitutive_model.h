@@ -77,12 +77,14 @@ class ConstitutiveModel {
   // The yield function at `stress` (≤ 0 admissible), in Pa.
   virtual double yield_function(const StressTensor& stress) const = 0;
   const SoilParameters& parameters() const { return soil_; }
+  // The isotropic elastic tensor λ 1 ⊗ 1 + 2G I (the matrix of the
+  // elastic-stiffness iterations, fem/elastoplastic_path.cc).
+  TangentTensor elastic_tangent() const;
 
  protected:
   explicit ConstitutiveModel(const SoilParameters& soil) : soil_(soil) {}
-  // σ = λ tr(ε) 1 + 2G ε and its tensor.
+  // σ = λ tr(ε) 1 + 2G ε.
   StressTensor elastic_stress(const StrainTensor& elastic_strain) const;
-  TangentTensor elastic_tangent() const;
 
   SoilParameters soil_;
 };

@@ -50,6 +50,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "fem/anderson_mixing.h"
 #include "fem/elastoplastic_impl.h"
 #include "fem/elastoplastic_kernel.h"
 #include "fem/section_mesh.h"
@@ -100,6 +101,12 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   // values change, its pattern does not), symbolic analysis kept.
   Epetra_LinearProblem linear_problem;
   std::unique_ptr<Amesos_BaseSolver> direct_solver;
+  // The elastic-stiffness iterations (as in the serial solver): K_e on the
+  // same pattern and its own direct solver.
+  dealii::TrilinosWrappers::SparseMatrix elastic_matrix;
+  Epetra_LinearProblem elastic_problem;
+  std::unique_ptr<Amesos_BaseSolver> elastic_solver;
+  AndersonMixing<Vector> anderson{anderson_depth};
   // Owned entries (the vectors of the serial solver, distributed).
   Vector external_force, external_force_condensed, rhs, raw_residual, solution, committed_solution, step, trial,
       footing_reference, footing_virtual_settlement;
@@ -185,6 +192,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     dealii::DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, true);
     dealii::SparsityTools::distribute_sparsity_pattern(pattern, owned, communicator, relevant);
     matrix.reinit(owned, owned, pattern, communicator);
+    elastic_matrix.reinit(owned, owned, pattern, communicator);
 
     points.resize(triangulation.n_locally_owned_active_cells(), n_q);
     assemble_external_force();
@@ -343,6 +351,47 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     if (!factorize_and_solve()) return false;
     (footing_active ? footing_constraints : constraints).distribute(step);
     return true;
+  }
+
+  bool solve_elastic_step(bool plain) override {
+    if (!elastic_matrix_current) {
+      assemble_elastic_matrix();
+      ++n_factorisations;
+      if (!elastic_solver) {
+        elastic_problem.SetOperator(const_cast<Epetra_CrsMatrix*>(&elastic_matrix.trilinos_matrix()));
+        elastic_solver.reset(Amesos().Create(solver_type, elastic_problem));
+        if (!elastic_solver) throw std::runtime_error("Trilinos Amesos has no " + solver_type);
+        if (elastic_solver->SymbolicFactorization() != 0)
+          throw std::runtime_error(solver_type + ": symbolic analysis of the elastic matrix failed");
+      }
+      if (elastic_solver->NumericFactorization() != 0) return false;
+      elastic_matrix_current = true;
+    }
+    step = 0.0;
+    elastic_problem.SetLHS(&step.trilinos_vector());
+    elastic_problem.SetRHS(&rhs.trilinos_vector());
+    if (elastic_solver->Solve() != 0 || !std::isfinite(step.l2_norm())) return false;
+    (footing_active ? footing_constraints : constraints).distribute(step);
+    if (plain) anderson.clear();
+    anderson.accelerate(solution, step);
+    return true;
+  }
+
+  // K_e = ∫ B̄ᵀ D_e B̄ over the owned cells, with the active constraints.
+  void assemble_elastic_matrix() {
+    const dealii::AffineConstraints<double>& active = footing_active ? footing_constraints : constraints;
+    dealii::FEValues<2> fe_values(fe, quadrature, kernel.update_flags());
+    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    elastic_matrix = 0.0;
+    std::size_t k = 0;
+    for (const auto& cell : dof_handler.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      fe_values.reinit(cell);
+      kernel.assemble_elastic_matrix(fe_values, cell->center(), cell->diameter(), *layer_models[points.layer(k++)]);
+      cell->get_dof_indices(dofs);
+      active.distribute_local_to_global(kernel.local_matrix, dofs, elastic_matrix);
+    }
+    elastic_matrix.compress(dealii::VectorOperation::add);
   }
 
   void commit_iterate() override {

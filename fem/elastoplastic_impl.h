@@ -40,6 +40,12 @@ struct ElastoplasticSolver::Impl {
   bool trial_admissible = true;   // every stress update of the last assembly converged (all ranks)
   double footing_force = 0.0;     // (5), committed state
   long n_factorisations = 0;
+  // The factorised elastic matrix K_e belongs to the active constraints
+  // (gravity or footing) and the layer models; false when either changed.
+  bool elastic_matrix_current = false;
+  // Depth m of the Anderson acceleration of the elastic-stiffness
+  // iterations (fem/anderson_mixing.h).
+  static constexpr unsigned anderson_depth = 8;
   // Strength increments that may still be halved are abandoned after this
   // many iterations without reaching 100 × tolerance (solve_increment).
   static constexpr int strength_give_up_after = 8;
@@ -50,6 +56,9 @@ struct ElastoplasticSolver::Impl {
   // --- the load path (fem/elastoplastic_path.cc) ---------------------------
   void build_models(double strength_factor);
   IncrementLog solve_increment(const LoadState& target, int give_up_after = 0);
+  enum class NewtonOutcome { decreased, not_decreased, singular };
+  NewtonOutcome newton_iteration(double& norm, double gravity);
+  bool elastic_iteration(double& norm, double gravity, bool first);
   struct PathPoint {
     LoadState load;
     double strength_factor = 1.0;
@@ -79,6 +88,12 @@ struct ElastoplasticSolver::Impl {
   // step = K⁻¹ (−R), its constrained entries set by the active constraints;
   // false when K is singular (a mechanism has formed).
   virtual bool solve_newton_step() = 0;
+  // The elastic-stiffness step at the iterate (the −R of its last
+  // assembly): step = K_e⁻¹ (−R), K_e = ∫ B̄ᵀ D_e B̄ assembled and
+  // factorised when !elastic_matrix_current; then Anderson-accelerated
+  // unless `plain` (fem/anderson_mixing.h; `plain` also clears its
+  // history). False if K_e is singular.
+  virtual bool solve_elastic_step(bool plain) = 0;
   // Scale of the convergence test ‖R‖ ≤ tol · scale (of the last assembly).
   virtual double force_scale(double gravity) const = 0;
   // committed ← iterate, trial quadrature states; footing_force.

@@ -100,6 +100,46 @@ dealii::UpdateFlags CellKernel::update_flags() const {
          (bbar_ ? dealii::update_quadrature_points : dealii::update_default);
 }
 
+// The in-plane Voigt form used below (plane strain: the zz, xz, yz
+// components of B_i vanish, so only these enter): e_i = (B_xx, B_yy, 2 B_xy),
+// s = (σ_xx, σ_yy, σ_xy), B_i : σ = e_i · s, and D : B_j in the same
+// components is D̃ e_j with D̃_ab = D_{a b} over the index pairs (xx, yy,
+// xy) — the 2 of 2 B_xy absorbs D_{a,xy} ε_xy + D_{a,yx} ε_yx. The same
+// products as the full 3D contractions, a fifth of the work.
+void CellKernel::fill_shape_strains(const dealii::FEValues<2>& fe_values, unsigned q) {
+  const dealii::FEValuesExtractors::Vector displacement(0);
+  for (unsigned i = 0; i < n_local_; ++i) {
+    const SymmetricTensor<2, 2> b_i = fe_values[displacement].symmetric_gradient(i, q);
+    // B̄_i of (4): the correction is on the in-plane diagonal.
+    const double c = bbar_ ? projection_.correction(q, i) : 0.0;
+    double* e = shape_voigt_[i].data();
+    e[0] = b_i[0][0] + c;
+    e[1] = b_i[1][1] + c;
+    e[2] = 2.0 * b_i[0][1];
+  }
+}
+
+void CellKernel::add_matrix(const TangentTensor& tangent_tensor, double jxw) {
+  static constexpr unsigned pair[3][2] = {{0, 0}, {1, 1}, {0, 1}};
+  double tangent[3][3];
+  for (unsigned a = 0; a < 3; ++a)
+    for (unsigned b = 0; b < 3; ++b)
+      tangent[a][b] = tangent_tensor[pair[a][0]][pair[a][1]][pair[b][0]][pair[b][1]];
+  for (unsigned i = 0; i < n_local_; ++i) {
+    const double* e = shape_voigt_[i].data();
+    double* d = shape_stress_voigt_[i].data();
+    for (unsigned a = 0; a < 3; ++a)
+      d[a] = (tangent[a][0] * e[0] + tangent[a][1] * e[1] + tangent[a][2] * e[2]) * jxw;  // D̃ e_i JxW
+  }
+  for (unsigned i = 0; i < n_local_; ++i) {
+    const double* e = shape_voigt_[i].data();
+    for (unsigned j = 0; j < n_local_; ++j) {
+      const double* d = shape_stress_voigt_[j].data();
+      local_matrix(i, j) += e[0] * d[0] + e[1] * d[1] + e[2] * d[2];  // B_i : D : B_j JxW
+    }
+  }
+}
+
 bool CellKernel::assemble(const dealii::FEValues<2>& fe_values, const dealii::Point<2>& centre, double diameter,
                           const std::vector<SymmetricTensor<2, 2>>& strains, const ConstitutiveModel& model,
                           const CellStates& states, bool with_matrix) {
@@ -122,44 +162,26 @@ bool CellKernel::assemble(const dealii::FEValues<2>& fe_values, const dealii::Po
     states.trial_stress[q] = update.stress;
     states.trial_zone[q] = update.zone;
     const double jxw = fe_values.JxW(q);
-    // In-plane Voigt form (plane strain: the zz, xz, yz components of
-    // B_i vanish, so only these enter): e_i = (B_xx, B_yy, 2 B_xy),
-    // s = (σ_xx, σ_yy, σ_xy), B_i : σ = e_i · s, and D : B_j in the same
-    // components is D̃ e_j with D̃_ab = D_{a b} over the index pairs
-    // (xx, yy, xy) — the 2 of 2 B_xy absorbs D_{a,xy} ε_xy + D_{a,yx} ε_yx.
-    // The same products as the full 3D contractions, a fifth of the work.
+    fill_shape_strains(fe_values, q);
     const double s_xx = update.stress[0][0], s_yy = update.stress[1][1], s_xy = update.stress[0][1];
-    double tangent[3][3];
-    if (with_matrix) {
-      static constexpr unsigned pair[3][2] = {{0, 0}, {1, 1}, {0, 1}};
-      for (unsigned a = 0; a < 3; ++a)
-        for (unsigned b = 0; b < 3; ++b) tangent[a][b] = update.tangent[pair[a][0]][pair[a][1]][pair[b][0]][pair[b][1]];
-    }
     for (unsigned i = 0; i < n_local_; ++i) {
-      const SymmetricTensor<2, 2> b_i = fe_values[displacement].symmetric_gradient(i, q);
-      // B̄_i of (4): the correction is on the in-plane diagonal.
-      const double c = bbar_ ? projection_.correction(q, i) : 0.0;
-      double* e = shape_voigt_[i].data();
-      e[0] = b_i[0][0] + c;
-      e[1] = b_i[1][1] + c;
-      e[2] = 2.0 * b_i[0][1];
+      const double* e = shape_voigt_[i].data();
       local_rhs(i) -= (e[0] * s_xx + e[1] * s_yy + e[2] * s_xy) * jxw;  // −F_int
-      if (with_matrix) {
-        double* d = shape_stress_voigt_[i].data();
-        for (unsigned a = 0; a < 3; ++a)
-          d[a] = (tangent[a][0] * e[0] + tangent[a][1] * e[1] + tangent[a][2] * e[2]) * jxw;  // D̃ e_i JxW
-      }
     }
-    if (with_matrix)
-      for (unsigned i = 0; i < n_local_; ++i) {
-        const double* e = shape_voigt_[i].data();
-        for (unsigned j = 0; j < n_local_; ++j) {
-          const double* d = shape_stress_voigt_[j].data();
-          local_matrix(i, j) += e[0] * d[0] + e[1] * d[1] + e[2] * d[2];  // B_i : D : B_j JxW
-        }
-      }
+    if (with_matrix) add_matrix(update.tangent, jxw);
   }
   return admissible;
+}
+
+void CellKernel::assemble_elastic_matrix(const dealii::FEValues<2>& fe_values, const dealii::Point<2>& centre,
+                                         double diameter, const ConstitutiveModel& model) {
+  local_matrix = 0.0;
+  if (bbar_) projection_.reinit(fe_values, dealii::FEValuesExtractors::Vector(0), centre, diameter);
+  const TangentTensor elastic = model.elastic_tangent();
+  for (unsigned q = 0; q < n_q_; ++q) {
+    fill_shape_strains(fe_values, q);
+    add_matrix(elastic, fe_values.JxW(q));
+  }
 }
 
 // ---------------------------------------------------------------- F_ext of (3)

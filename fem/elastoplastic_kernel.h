@@ -88,6 +88,10 @@ class CellKernel {
   bool assemble(const dealii::FEValues<2>& fe_values, const dealii::Point<2>& centre, double diameter,
                 const std::vector<dealii::SymmetricTensor<2, 2>>& strains, const ConstitutiveModel& model,
                 const CellStates& states, bool with_matrix);
+  // local_matrix = ∫ B̄ᵀ D_e B̄ of the cell: the matrix of the
+  // elastic-stiffness iterations (fem/elastoplastic_path.cc).
+  void assemble_elastic_matrix(const dealii::FEValues<2>& fe_values, const dealii::Point<2>& centre,
+                               double diameter, const ConstitutiveModel& model);
 
   dealii::FullMatrix<double> local_matrix;
   dealii::Vector<double> local_rhs;
@@ -98,6 +102,11 @@ class CellKernel {
   VolumetricProjection projection_;
   std::vector<double> theta_, projected_theta_;
   std::vector<std::array<double, 3>> shape_voigt_, shape_stress_voigt_;
+
+  // shape_voigt_ of every shape function at point q (B̄ with B-bar).
+  void fill_shape_strains(const dealii::FEValues<2>& fe_values, unsigned q);
+  // local_matrix += B̄ᵀ D B̄ JxW at the point of the last fill_shape_strains.
+  void add_matrix(const TangentTensor& tangent, double jxw);
 };
 
 // F_ext of one cell at λ = 1 ((3): gravity, pore pressure, ponding and the

@@ -15,6 +15,7 @@ namespace slopelab::fem {
 void ElastoplasticSolver::Impl::build_models(double strength_factor) {
   model_factor = strength_factor;
   layer_models = build_layer_models(section, setup.settings.model, strength_factor);
+  elastic_matrix_current = false;
 }
 
 namespace {
@@ -37,6 +38,21 @@ bool diverged(const std::vector<double>& history) {
   return true;
 }
 
+// Whether the next elastic-stiffness iteration of the increment starts the
+// Anderson history afresh: at its first, and when the last anderson_depth
+// iterations gained less than 5 % on the best residual before them
+// (restarted Anderson: the method stagnates once the new step lies in the
+// span of the stored differences, as where points keep changing zone).
+bool restart_anderson(const IncrementLog& log, unsigned anderson_depth) {
+  const auto depth = static_cast<std::ptrdiff_t>(anderson_depth);
+  const auto& history = log.residual_history;
+  if (log.elastic_iterations == 0) return true;
+  if (log.elastic_iterations < depth || static_cast<std::ptrdiff_t>(history.size()) <= depth) return false;
+  const double before = *std::min_element(history.begin(), history.end() - depth);
+  const double recent = *std::min_element(history.end() - depth, history.end());
+  return recent > 0.95 * before;
+}
+
 }  // namespace
 
 // give_up_after > 0: an increment that may still be halved is abandoned
@@ -47,16 +63,33 @@ bool diverged(const std::vector<double>& history) {
 // fifth: the out-of-balance force is as large as the load itself, which is
 // a mechanism, not slow convergence (Griffiths & Lane 1999 read the
 // non-convergence as collapse).
+//
+// The iterations (settings.iteration):
+//  - "newton": Newton's method with the consistent tangent and a
+//    backtracking line search (newton_iteration);
+//  - "elastic-stiffness": the initial-stiffness method (the elastic matrix
+//    throughout, as PLAXIS's iterative procedure), Anderson-accelerated
+//    (elastic_iteration);
+//  - "newton-then-elastic": Newton until one of its steps fails to reduce
+//    the residual, then elastic-stiffness iterations for the rest of the
+//    increment. Non-associated flow (ψ < φ) on nearly cohesionless soil
+//    needs it: there the tangent is unsymmetric and indefinite, and points
+//    at the apex (zero stiffness) leave nodes with no stiffness at all, so
+//    that Newton steps of metres, even 10⁹ m, were measured on
+//    seed002-loose-sand; the elastic matrix is positive definite, its step
+//    always defined and bounded.
 IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target, int give_up_after) {
   IncrementLog log;
   log.target = target;
   const int max_iterations = setup.settings.max_iterations;
   const double tolerance = setup.settings.newton_tolerance;
+  const std::string& method = setup.settings.iteration;
+  bool elastic = method == "elastic-stiffness";
   restart_from_committed();
   if (footing_active && target.settlement != committed_load.settlement && !footing_predictor(target))
     return log;  // singular tangent
   if (footing_active) set_footing_displacement(target.settlement);
-  double norm = assemble_iterate(target.gravity, true);
+  double norm = assemble_iterate(target.gravity, !elastic);
   for (int iteration = 0;; ++iteration) {
     const double scale = force_scale(target.gravity);
     log.relative_residual = norm / scale;
@@ -70,24 +103,65 @@ IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target,
     if (iteration == max_iterations) return log;
     if (give_up_after > 0 && iteration >= give_up_after && hopeless(log.residual_history, tolerance)) return log;
     if (diverged(log.residual_history)) return log;
-    if (!solve_newton_step()) return log;  // singular tangent: a mechanism has formed
-    // Backtracking line search on ‖R‖ (Armijo with c = 1e-4).
-    // Without a decrease, the best step tried is taken (the residual is only
-    // piecewise smooth where quadrature points switch between elastic and
-    // plastic, so no step may decrease it).
-    // The tangent is assembled with the full step only; a shorter step
-    // that is taken is assembled again with it.
-    double alpha = 1.0, trial_norm = 0.0, best_alpha = 1.0, best_norm = HUGE_VAL;
-    for (int backtrack = 0;; ++backtrack) {
-      trial_norm = assemble_trial(alpha, target.gravity, backtrack == 0);
-      if (std::isfinite(trial_norm) && trial_norm < best_norm) best_norm = trial_norm, best_alpha = alpha;
-      if ((std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm) || backtrack == 4) break;
-      alpha *= 0.5;
+    if (!elastic) {
+      const NewtonOutcome outcome = newton_iteration(norm, target.gravity);
+      if (outcome == NewtonOutcome::singular && method != "newton-then-elastic") return log;  // a mechanism has formed
+      if (outcome == NewtonOutcome::decreased || (outcome == NewtonOutcome::not_decreased && method == "newton"))
+        continue;
+      // The step is discarded: on with the elastic matrix from the iterate.
+      elastic = true;
+      norm = assemble_iterate(target.gravity, false);
+      if (!elastic_iteration(norm, target.gravity, true)) return log;
+    } else {
+      if (!elastic_iteration(norm, target.gravity, restart_anderson(log, anderson_depth))) return log;
     }
-    if (best_alpha != alpha || alpha != 1.0) trial_norm = assemble_trial(best_alpha, target.gravity, true);
-    accept_trial();
-    norm = trial_norm;
+    ++log.elastic_iterations;
   }
+}
+
+// One Newton step from the iterate (−R and the tangent assembled there),
+// with a backtracking line search on ‖R‖ (Armijo with c = 1e-4). Without a
+// decrease, the best step tried is taken (the residual is only piecewise
+// smooth where quadrature points switch between elastic and plastic, so
+// no step may decrease it) and the outcome says so. The tangent is
+// assembled with the full step only; a shorter step that is taken is
+// assembled again with it. `norm` becomes ‖R‖ at the new iterate.
+ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::newton_iteration(double& norm, double gravity) {
+  if (!solve_newton_step()) return NewtonOutcome::singular;
+  double alpha = 1.0, trial_norm = 0.0, best_alpha = 1.0, best_norm = HUGE_VAL;
+  bool decreased = false;
+  for (int backtrack = 0;; ++backtrack) {
+    trial_norm = assemble_trial(alpha, gravity, backtrack == 0);
+    if (std::isfinite(trial_norm) && trial_norm < best_norm) best_norm = trial_norm, best_alpha = alpha;
+    decreased = std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * norm;
+    if (decreased || backtrack == 4) break;
+    alpha *= 0.5;
+  }
+  if (!decreased && setup.settings.iteration != "newton") return NewtonOutcome::not_decreased;  // not taken
+  if (best_alpha != alpha || alpha != 1.0) trial_norm = assemble_trial(best_alpha, gravity, true);
+  accept_trial();
+  norm = trial_norm;
+  return decreased ? NewtonOutcome::decreased : NewtonOutcome::not_decreased;
+}
+
+// One elastic-stiffness step from the iterate (−R assembled there), Anderson-
+// accelerated after the first of the increment (`first`). An accelerated
+// step that more than doubles ‖R‖ is replaced by the plain elastic step
+// (and the history cleared): the acceleration extrapolates from the last
+// steps, which can overshoot where points change zone; the plain step is
+// taken whatever it gives, as in the initial-stiffness method. No matrix
+// is assembled. False if K_e is singular.
+bool ElastoplasticSolver::Impl::elastic_iteration(double& norm, double gravity, bool first) {
+  if (!solve_elastic_step(first)) return false;
+  double trial_norm = assemble_trial(1.0, gravity, false);
+  if (!first && !(std::isfinite(trial_norm) && trial_norm <= 2.0 * norm)) {
+    assemble_iterate(gravity, false);
+    if (!solve_elastic_step(true)) return false;
+    trial_norm = assemble_trial(1.0, gravity, false);
+  }
+  accept_trial();
+  norm = trial_norm;
+  return true;
 }
 
 // Follows a path from the committed state (fraction 0) to fraction 1 in
@@ -127,6 +201,7 @@ LoadPathResult ElastoplasticSolver::Impl::follow_path(int n_increments,
     IncrementLog log = solve_increment(point.load, halvable ? give_up_after : 0);
     log.strength_factor = point.strength_factor;
     result.n_iterations += log.iterations;
+    result.n_elastic_iterations += log.elastic_iterations;
     result.increments.push_back(log);
     if (log.converged) {
       commit_iterate();
@@ -170,6 +245,7 @@ LoadPathResult ElastoplasticSolver::Impl::follow_path(int n_increments,
 LoadPathResult ElastoplasticSolver::Impl::advance(const LoadState& target, int n_increments) {
   if (setup.footing && target.settlement > 0.0 && !footing_active) {
     footing_active = true;
+    elastic_matrix_current = false;  // the footing DoFs are constrained from now on
     start_footing();
   }
   const LoadState start = committed_load;

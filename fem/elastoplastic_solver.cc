@@ -96,6 +96,7 @@
 #include <sstream>
 
 #include "core/output.h"
+#include "fem/anderson_mixing.h"
 #include "fem/elastoplastic_impl.h"
 #include "fem/elastoplastic_kernel.h"
 #include "fem/section_mesh.h"
@@ -218,6 +219,11 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   // measured and removed: Griffiths & Lane example 1 at 36 570 DOFs had 2
   // GMRES solves in 284 Newton steps and took 389 s CPU against 375 s with
   // the direct solve alone; plastic zones change the tangent every iteration.
+  // The elastic-stiffness iterations (fem/elastoplastic_path.cc): K_e on
+  // the same pattern, factorised once per constraint set and models.
+  dealii::SparseMatrix<double> elastic_matrix;
+  ReusableUmfpack elastic_solver;
+  AndersonMixing<dealii::Vector<double>> anderson{anderson_depth};
   dealii::Vector<double> external_force;  // F_ext at λ = 1, every entry (reactions)
   dealii::Vector<double> external_force_condensed;  // the same with hanging-node loads moved to their parents
   dealii::Vector<double> rhs;             // −R, constrained entries zero
@@ -295,6 +301,7 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
     dealii::DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, true);
     sparsity.copy_from(pattern);
     matrix.reinit(sparsity);
+    elastic_matrix.reinit(sparsity);
     for (dealii::Vector<double>* vector : {&external_force, &external_force_condensed, &rhs, &raw_residual, &solution,
                                            &committed_solution, &previous_committed_solution, &footing_reference, &step,
                                            &trial})
@@ -433,6 +440,36 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
     if (!factorize_and_solve()) return false;
     (footing_active ? footing_constraints : constraints).distribute(step);  // homogeneous: constrained entries stay 0
     return true;
+  }
+
+  bool solve_elastic_step(bool plain) override {
+    if (!elastic_matrix_current) {
+      assemble_elastic_matrix();
+      ++n_factorisations;
+      if (!elastic_solver.factorize(elastic_matrix)) return false;
+      elastic_matrix_current = true;
+    }
+    step = 0.0;
+    elastic_solver.solve(rhs, step);
+    (footing_active ? footing_constraints : constraints).distribute(step);
+    if (plain) anderson.clear();
+    anderson.accelerate(solution, step);
+    return true;
+  }
+
+  // K_e = ∫ B̄ᵀ D_e B̄ with the active constraints (not the predictor's).
+  void assemble_elastic_matrix() {
+    const dealii::AffineConstraints<double>& active = footing_active ? footing_constraints : constraints;
+    dealii::FEValues<2> fe_values(fe, quadrature, kernel.update_flags());
+    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    elastic_matrix = 0.0;
+    for (const auto& cell : dof_handler.active_cell_iterators()) {
+      fe_values.reinit(cell);
+      kernel.assemble_elastic_matrix(fe_values, cell->center(), cell->diameter(),
+                                     *layer_models[points.layer(cell->active_cell_index())]);
+      cell->get_dof_indices(dofs);
+      active.distribute_local_to_global(kernel.local_matrix, dofs, elastic_matrix);
+    }
   }
 
   void commit_iterate() override {

@@ -33,6 +33,7 @@ struct IncrementLog {
   double strength_factor = 1.0;  // F of the increment
   bool converged = false;
   int iterations = 0;
+  int elastic_iterations = 0;      // of `iterations`, those with the elastic matrix
   double relative_residual = 0.0;  // ‖R‖ / ‖F_ext‖ at the last iteration
   std::vector<double> residual_history;  // ‖R‖ / ‖F_ext‖ per iteration
 };
@@ -42,7 +43,8 @@ struct LoadPathResult {
   LoadState reached;            // last converged load
   int n_increments = 0;         // converged increments
   int n_cutbacks = 0;
-  int n_iterations = 0;         // Newton iterations in all (converged or not)
+  int n_iterations = 0;         // iterations in all (converged or not)
+  int n_elastic_iterations = 0;  // of n_iterations, those with the elastic matrix
   std::vector<IncrementLog> increments;
   std::string failure;          // why and where it stopped, when not converged
   double strength_factor = 1.0;         // F of the committed state

@@ -110,6 +110,7 @@ FootingResult run_strip_footing(const core::Case& study_case, const core::PorePr
   // Gravity and surcharge, the footing nodes free.
   const LoadPathResult gravity = solver.advance({1.0, 0.0}, settings.fem.load_steps);
   result.newton_iterations += gravity.n_iterations;
+  result.elastic_iterations += gravity.n_elastic_iterations;
   if (!gravity.converged)
     throw std::runtime_error("strip footing: no equilibrium under gravity and the surcharge before the footing "
                              "was pushed: " + gravity.failure);
@@ -121,6 +122,7 @@ FootingResult run_strip_footing(const core::Case& study_case, const core::PorePr
     const double settlement = settings.settlement * step / settings.steps;
     const LoadPathResult path = solver.advance({1.0, settlement}, 1);
     result.newton_iterations += path.n_iterations;
+    result.elastic_iterations += path.n_elastic_iterations;
     if (!path.converged) {
       result.stop_reason = path.failure;
       break;

@@ -49,7 +49,8 @@ struct FootingResult {
   std::size_t n_cells = 0, n_dofs = 0;
   unsigned n_mpi_ranks = 1;  // ranks the mesh was distributed over (1: serial solver)
   std::string linear_solver;  // UMFPACK (serial) or the distributed direct solver
-  int newton_iterations = 0;  // gravity and settlement together
+  int newton_iterations = 0;   // iterations in all (Newton or elastic-stiffness), gravity and settlement together
+  int elastic_iterations = 0;  // of those, elastic-stiffness iterations ([footing.fem] iteration)
   long lu_factorisations = 0;  // numeric LU factorisations of the tangent (one per Newton step)
   double elapsed_s = 0.0;
   std::vector<std::string> warnings;

@@ -45,6 +45,33 @@ TEST(DistributedElastoplastic, FootingCurveOnOneRankIsTheSerialOne) {
   }
 }
 
+// The elastic-stiffness iterations (fem/elastoplastic_path.cc): the same
+// elastic matrix, Anderson history and decisions on one rank as serially.
+TEST(DistributedElastoplastic, ElasticStiffnessFootingOnOneRankIsTheSerialOne) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case =
+      core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/footing-undrained-coarse.toml");
+  study_case.footing->steps = 4;
+  study_case.footing->settlement = 0.01;
+  study_case.footing->criterion = "settlement-ratio";
+  study_case.footing->settlement_ratio = 0.005;
+  study_case.footing->fem.iteration = "elastic-stiffness";
+  study_case.footing->fem.max_iterations = 300;
+  const core::Dry dry;
+  study_case.footing->fem.parallel = "serial";
+  const fem::FootingResult serial = fem::run_strip_footing(study_case, dry, {});
+  study_case.footing->fem.parallel = "distributed";
+  const fem::FootingResult distributed = fem::run_strip_footing(study_case, dry, {});
+  EXPECT_TRUE(serial.reached_final_settlement) << serial.stop_reason;
+  EXPECT_GT(serial.elastic_iterations, 0);
+  EXPECT_EQ(distributed.elastic_iterations, serial.elastic_iterations);
+  ASSERT_EQ(distributed.curve.size(), serial.curve.size());
+  for (std::size_t i = 0; i < serial.curve.size(); ++i)
+    EXPECT_NEAR(distributed.curve[i].pressure, serial.curve[i].pressure,
+                1e-7 * std::max(1.0, std::abs(serial.curve[i].pressure)))
+        << i;
+}
+
 TEST(DistributedElastoplastic, StrengthReductionOnOneRankIsTheSerialOne) {
   const fem::ElastoplasticSession session;
   core::Case study_case = core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/srm-gl-coarse.toml");

@@ -104,6 +104,29 @@ TEST(StripFooting, UndrainedRoughFootingOnACoarseMeshNearPrandtl) {
       << result.bearing_capacity.criterion << ": " << result.bearing_capacity.explanation;
 }
 
+// The same discrete problem by elastic-stiffness iterations (the elastic
+// matrix factorised once, Anderson-accelerated; fem/elastoplastic_path.cc):
+// the same q_u as Newton to the convergence tolerance, and so the same
+// check against 2 + π.
+TEST(StripFooting, ElasticStiffnessIterationsReachTheNewtonCurve) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case = coarse_undrained_footing();
+  const core::Dry dry;
+  const fem::FootingResult newton = fem::run_strip_footing(study_case, dry, {});
+  study_case.footing->fem.iteration = "elastic-stiffness";
+  study_case.footing->fem.max_iterations = 300;
+  const fem::FootingResult elastic = fem::run_strip_footing(study_case, dry, {});
+  EXPECT_TRUE(elastic.reached_final_settlement) << elastic.stop_reason;
+  EXPECT_GT(elastic.elastic_iterations, 0);
+  EXPECT_EQ(elastic.elastic_iterations, elastic.newton_iterations);  // every iteration, gravity included
+  const double cohesion = 100e3;
+  EXPECT_NEAR(elastic.bearing_capacity.q_u / cohesion, 2.0 + pi, 0.05 * (2.0 + pi));
+  // Both stop at ‖R‖ ≤ 1e-3 ‖F‖: the same curve within a few 1e-3.
+  ASSERT_EQ(elastic.curve.size(), newton.curve.size());
+  for (std::size_t i = 1; i < newton.curve.size(); ++i)
+    EXPECT_NEAR(elastic.curve[i].pressure, newton.curve[i].pressure, 5e-3 * newton.curve[i].pressure) << i;
+}
+
 // Smooth footing on weightless sand, φ = ψ = 30°, surcharge q = 10 kPa:
 // q_u = q N_q, N_q = e^(π tan φ) tan²(45° + φ/2) = 18.401 (Prandtl 1920,
 // Reissner 1924; exact for associated flow). Full 3 × 3 integration locks
