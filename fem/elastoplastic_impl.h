@@ -58,7 +58,7 @@ struct ElastoplasticSolver::Impl {
   IncrementLog solve_increment(const LoadState& target, int give_up_after = 0);
   enum class NewtonOutcome { decreased, not_decreased, singular };
   NewtonOutcome newton_iteration(double& norm, double gravity);
-  bool elastic_iteration(double& norm, double gravity, bool first);
+  bool elastic_iteration(double& norm, double gravity, bool plain);
   struct PathPoint {
     LoadState load;
     double strength_factor = 1.0;

@@ -144,17 +144,18 @@ ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::newton_itera
   return decreased ? NewtonOutcome::decreased : NewtonOutcome::not_decreased;
 }
 
-// One elastic-stiffness step from the iterate (−R assembled there), Anderson-
-// accelerated after the first of the increment (`first`). An accelerated
-// step that more than doubles ‖R‖ is replaced by the plain elastic step
-// (and the history cleared): the acceleration extrapolates from the last
-// steps, which can overshoot where points change zone; the plain step is
-// taken whatever it gives, as in the initial-stiffness method. No matrix
-// is assembled. False if K_e is singular.
-bool ElastoplasticSolver::Impl::elastic_iteration(double& norm, double gravity, bool first) {
-  if (!solve_elastic_step(first)) return false;
+// One elastic-stiffness step from the iterate (−R assembled there):
+// Anderson-accelerated, or with `plain` (the first of an increment, or a
+// restart) the plain elastic step with the history cleared. An accelerated
+// step that more than doubles ‖R‖ is replaced by the plain one: the
+// acceleration extrapolates from the last steps, which can overshoot where
+// points change zone; the plain step is taken whatever it gives, as in the
+// initial-stiffness method. No matrix is assembled. False if K_e is
+// singular.
+bool ElastoplasticSolver::Impl::elastic_iteration(double& norm, double gravity, bool plain) {
+  if (!solve_elastic_step(plain)) return false;
   double trial_norm = assemble_trial(1.0, gravity, false);
-  if (!first && !(std::isfinite(trial_norm) && trial_norm <= 2.0 * norm)) {
+  if (!plain && !(std::isfinite(trial_norm) && trial_norm <= 2.0 * norm)) {
     assemble_iterate(gravity, false);
     if (!solve_elastic_step(true)) return false;
     trial_norm = assemble_trial(1.0, gravity, false);
