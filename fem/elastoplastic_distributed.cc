@@ -47,8 +47,11 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "fem/anderson_mixing.h"
 #include "fem/elastoplastic_impl.h"
@@ -62,6 +65,42 @@ using dealii::Point;
 namespace {
 
 using Vector = dealii::TrilinosWrappers::MPI::Vector;
+
+// An Amesos direct solver on one Trilinos matrix whose values change and
+// whose pattern does not (the distributed counterpart of ReusableUmfpack in
+// fem/elastoplastic_solver.cc): the symbolic analysis (ordering) of the
+// first factorisation kept, a numeric LU each time. `what` names the
+// matrix in the error message.
+class ReusableAmesos {
+ public:
+  explicit ReusableAmesos(std::string what) : what_(std::move(what)) {}
+
+  // False when the numeric factorisation fails (the matrix is singular);
+  // MUMPS reports that on every rank.
+  bool factorize(const dealii::TrilinosWrappers::SparseMatrix& matrix, const std::string& solver_type) {
+    if (!solver_) {
+      problem_.SetOperator(const_cast<Epetra_CrsMatrix*>(&matrix.trilinos_matrix()));
+      solver_.reset(Amesos().Create(solver_type, problem_));
+      if (!solver_) throw std::runtime_error("Trilinos Amesos has no " + solver_type);
+      if (solver_->SymbolicFactorization() != 0)
+        throw std::runtime_error(solver_type + ": symbolic analysis of the " + what_ + " failed");
+    }
+    return solver_->NumericFactorization() == 0;
+  }
+
+  // x = A⁻¹ rhs with the last factorisation; false when the solve fails or
+  // gives no finite x.
+  bool solve(Vector& rhs, Vector& x) {
+    problem_.SetLHS(&x.trilinos_vector());
+    problem_.SetRHS(&rhs.trilinos_vector());
+    return solver_->Solve() == 0 && std::isfinite(x.l2_norm());
+  }
+
+ private:
+  std::string what_;
+  Epetra_LinearProblem problem_;
+  std::unique_ptr<Amesos_BaseSolver> solver_;
+};
 
 class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
  public:
@@ -99,13 +138,11 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   dealii::TrilinosWrappers::SparseMatrix matrix;
   // The direct solver on `matrix` (the same Epetra matrix throughout: its
   // values change, its pattern does not), symbolic analysis kept.
-  Epetra_LinearProblem linear_problem;
-  std::unique_ptr<Amesos_BaseSolver> direct_solver;
+  ReusableAmesos direct_solver{"tangent"};
   // The elastic-stiffness iterations (as in the serial solver): K_e on the
   // same pattern and its own direct solver.
   dealii::TrilinosWrappers::SparseMatrix elastic_matrix;
-  Epetra_LinearProblem elastic_problem;
-  std::unique_ptr<Amesos_BaseSolver> elastic_solver;
+  ReusableAmesos elastic_solver{"elastic matrix"};
   AndersonMixing<Vector> anderson{anderson_depth};
   // Owned entries (the vectors of the serial solver, distributed).
   Vector external_force, external_force_condensed, rhs, raw_residual, solution, committed_solution, step, trial,
@@ -333,18 +370,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   bool factorize_and_solve() {
     step = 0.0;
     ++n_factorisations;
-    if (!direct_solver) {
-      linear_problem.SetOperator(const_cast<Epetra_CrsMatrix*>(&matrix.trilinos_matrix()));
-      direct_solver.reset(Amesos().Create(solver_type, linear_problem));
-      if (!direct_solver) throw std::runtime_error("Trilinos Amesos has no " + solver_type);
-      if (direct_solver->SymbolicFactorization() != 0)
-        throw std::runtime_error(solver_type + ": symbolic analysis of the tangent failed");
-    }
-    if (direct_solver->NumericFactorization() != 0) return false;
-    linear_problem.SetLHS(&step.trilinos_vector());
-    linear_problem.SetRHS(&rhs.trilinos_vector());
-    if (direct_solver->Solve() != 0) return false;
-    return std::isfinite(step.l2_norm());
+    return direct_solver.factorize(matrix, solver_type) && direct_solver.solve(rhs, step);
   }
 
   bool solve_newton_step() override {
@@ -357,20 +383,11 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     if (!elastic_matrix_current) {
       assemble_elastic_matrix();
       ++n_factorisations;
-      if (!elastic_solver) {
-        elastic_problem.SetOperator(const_cast<Epetra_CrsMatrix*>(&elastic_matrix.trilinos_matrix()));
-        elastic_solver.reset(Amesos().Create(solver_type, elastic_problem));
-        if (!elastic_solver) throw std::runtime_error("Trilinos Amesos has no " + solver_type);
-        if (elastic_solver->SymbolicFactorization() != 0)
-          throw std::runtime_error(solver_type + ": symbolic analysis of the elastic matrix failed");
-      }
-      if (elastic_solver->NumericFactorization() != 0) return false;
+      if (!elastic_solver.factorize(elastic_matrix, solver_type)) return false;
       elastic_matrix_current = true;
     }
     step = 0.0;
-    elastic_problem.SetLHS(&step.trilinos_vector());
-    elastic_problem.SetRHS(&rhs.trilinos_vector());
-    if (elastic_solver->Solve() != 0 || !std::isfinite(step.l2_norm())) return false;
+    if (!elastic_solver.solve(rhs, step)) return false;
     (footing_active ? footing_constraints : constraints).distribute(step);
     if (plain) anderson.clear();
     anderson.accelerate(solution, step);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/case.h"
 #include "core/dry.h"
@@ -16,20 +17,35 @@
 
 using namespace slopelab;
 
-TEST(DistributedElastoplastic, FootingCurveOnOneRankIsTheSerialOne) {
-  const fem::ElastoplasticSession session;
-  // Three refinement zones towards the edge: hanging nodes next to the footing.
+namespace {
+
+// The coarse undrained footing (three refinement zones towards the edge:
+// hanging nodes next to the footing) pushed `settlement` in `steps`.
+core::Case coarse_footing(int steps, double settlement) {
   core::Case study_case =
       core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/footing-undrained-coarse.toml");
-  study_case.footing->steps = 8;
-  study_case.footing->settlement = 0.02;
+  study_case.footing->steps = steps;
+  study_case.footing->settlement = settlement;
   study_case.footing->criterion = "settlement-ratio";
-  study_case.footing->settlement_ratio = 0.01;
+  study_case.footing->settlement_ratio = settlement / 2.0;
+  return study_case;
+}
+
+// The footing run by the serial solver and by the distributed one.
+std::pair<fem::FootingResult, fem::FootingResult> serial_and_distributed(core::Case study_case) {
   const core::Dry dry;
   study_case.footing->fem.parallel = "serial";
-  const fem::FootingResult serial = fem::run_strip_footing(study_case, dry, {});
+  fem::FootingResult serial = fem::run_strip_footing(study_case, dry, {});
   study_case.footing->fem.parallel = "distributed";
-  const fem::FootingResult distributed = fem::run_strip_footing(study_case, dry, {});
+  fem::FootingResult distributed = fem::run_strip_footing(study_case, dry, {});
+  return {std::move(serial), std::move(distributed)};
+}
+
+}  // namespace
+
+TEST(DistributedElastoplastic, FootingCurveOnOneRankIsTheSerialOne) {
+  const fem::ElastoplasticSession session;
+  const auto [serial, distributed] = serial_and_distributed(coarse_footing(8, 0.02));
   EXPECT_EQ(serial.linear_solver, "UMFPACK");
   EXPECT_EQ(distributed.linear_solver.rfind("Amesos", 0), 0u) << distributed.linear_solver;
   EXPECT_EQ(distributed.n_mpi_ranks, 1u);
@@ -49,19 +65,10 @@ TEST(DistributedElastoplastic, FootingCurveOnOneRankIsTheSerialOne) {
 // elastic matrix, Anderson history and decisions on one rank as serially.
 TEST(DistributedElastoplastic, ElasticStiffnessFootingOnOneRankIsTheSerialOne) {
   const fem::ElastoplasticSession session;
-  core::Case study_case =
-      core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/footing-undrained-coarse.toml");
-  study_case.footing->steps = 4;
-  study_case.footing->settlement = 0.01;
-  study_case.footing->criterion = "settlement-ratio";
-  study_case.footing->settlement_ratio = 0.005;
+  core::Case study_case = coarse_footing(4, 0.01);
   study_case.footing->fem.iteration = "elastic-stiffness";
   study_case.footing->fem.max_iterations = 300;
-  const core::Dry dry;
-  study_case.footing->fem.parallel = "serial";
-  const fem::FootingResult serial = fem::run_strip_footing(study_case, dry, {});
-  study_case.footing->fem.parallel = "distributed";
-  const fem::FootingResult distributed = fem::run_strip_footing(study_case, dry, {});
+  const auto [serial, distributed] = serial_and_distributed(study_case);
   EXPECT_TRUE(serial.reached_final_settlement) << serial.stop_reason;
   EXPECT_GT(serial.elastic_iterations, 0);
   EXPECT_EQ(distributed.elastic_iterations, serial.elastic_iterations);
