@@ -84,6 +84,20 @@ TEST(SrmCase, UnknownParallelChoice) {
   expect_error("[srm]\n[srm.fem]\nparallel = \"mpi\"\n", 17, "srm.fem.parallel", "distributed");
 }
 
+TEST(SrmCase, UnknownIteration) {
+  expect_error("[footing]\nwidth = 2.0\nsettlement = 0.4\n[footing.fem]\niteration = \"picard\"\n", 19,
+               "footing.fem.iteration", "newton-then-elastic");
+}
+
+TEST(SrmCase, IterationIsRead) {
+  const auto study_case = read_case_text(std::string(base_case) +
+                                             "[srm]\n[srm.fem]\niteration = \"elastic-stiffness\"\n",
+                                         "case.toml");
+  ASSERT_TRUE(study_case.srm);
+  EXPECT_EQ(study_case.srm->fem.iteration, "elastic-stiffness");
+  EXPECT_EQ(read_case_text(base_case, "case.toml").srm, std::nullopt);
+}
+
 TEST(SrmCase, UnknownKeyInFem) {
   expect_error("[srm]\n[srm.fem]\nmesh_sise = 1.0\n", 17, "srm.fem.mesh_sise", "did you mean 'mesh_size'?");
 }
