@@ -98,6 +98,25 @@ nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResu
       {"warnings", result.warnings},
       {"elapsed_s", result.elapsed_s}};
   if (!result.stop_reason.empty()) footing["stop_reason"] = result.stop_reason;
+  if (settings.fem.adaptive_refinements > 0) {
+    // The refinement over the mechanism: q_u on each mesh (a mesh study).
+    nlohmann::json passes = nlohmann::json::array();
+    for (const fem::FootingMeshPass& pass : result.mesh_passes)
+      passes.push_back({{"n_cells", pass.n_cells},
+                        {"n_dofs", pass.n_dofs},
+                        {"cells_split", pass.cells_split},
+                        {"q_u_kPa", pass.bearing_capacity.q_u / kilo},
+                        {"q_u_settlement", pass.bearing_capacity.settlement},
+                        {"criterion", pass.bearing_capacity.criterion},
+                        {"normalised", normalised(study_case, result.footing_x_min, result.footing_x_max,
+                                                  pass.bearing_capacity.q_u, result.surcharge)},
+                        {"reached_final_settlement", pass.reached_final_settlement},
+                        {"newton_iterations", pass.newton_iterations},
+                        {"elapsed_s", pass.elapsed_s}});
+    footing["adaptive_refinements"] = settings.fem.adaptive_refinements;
+    footing["adaptive_fraction"] = settings.fem.adaptive_fraction;
+    footing["mesh_passes"] = passes;
+  }
   return footing;
 }
 
@@ -146,6 +165,11 @@ int run_footing(const RunOptions& options, const std::string& solver) {
               << ")\n";
     for (const auto& [name, value] : footing["normalised"].items())
       std::cout << "  " << name << " " << std::setprecision(3) << value.get<double>() << "\n";
+    if (footing.contains("mesh_passes"))
+      for (const auto& pass : footing["mesh_passes"])
+        std::cout << "  mesh " << pass["n_cells"].get<std::size_t>() << " cells, " << pass["n_dofs"].get<std::size_t>()
+                  << " DOFs: q_u " << std::setprecision(2) << pass["q_u_kPa"].get<double>() << " kPa ("
+                  << pass["criterion"].get<std::string>() << ")\n";
     for (const auto& warning : footing["warnings"]) std::cout << "  warning: " << warning.get<std::string>() << "\n";
     std::cout << std::defaultfloat << "Results in " << folder.string()
               << (solver == "sph" ? "/ (summary.json, footing_curve.csv, particles.xdmf, footing.png)\n"

@@ -59,7 +59,7 @@ nlohmann::json srm_json(const core::Case& study_case, const fem::SrmResult& resu
   }
   nlohmann::json slip = nlohmann::json::array();
   for (const core::Point& point : result.slip_line) slip.push_back(point_json(point));
-  return {{"solver", "fem"},
+  nlohmann::json summary{{"solver", "fem"},
           {"fos", result.fos},
           {"stable_factor", result.stable_factor},
           {"failing_factor", result.failing_factor},
@@ -86,6 +86,23 @@ nlohmann::json srm_json(const core::Case& study_case, const fem::SrmResult& resu
           {"slip_line_source", result.slip_line_source},
           {"warnings", result.warnings},
           {"elapsed_s", result.elapsed_s}};
+  if (settings.fem.adaptive_refinements > 0) {
+    // The refinement over the mechanism: the FOS on each mesh (a mesh study).
+    nlohmann::json passes = nlohmann::json::array();
+    for (const fem::SrmMeshPass& pass : result.mesh_passes)
+      passes.push_back({{"n_cells", pass.n_cells},
+                        {"n_dofs", pass.n_dofs},
+                        {"cells_split", pass.cells_split},
+                        {"fos", pass.fos},
+                        {"stable_factor", pass.stable_factor},
+                        {"failing_factor", pass.failing_factor},
+                        {"newton_iterations", pass.newton_iterations},
+                        {"elapsed_s", pass.elapsed_s}});
+    summary["adaptive_refinements"] = settings.fem.adaptive_refinements;
+    summary["adaptive_fraction"] = settings.fem.adaptive_fraction;
+    summary["mesh_passes"] = passes;
+  }
+  return summary;
 }
 
 // The slip line against the LEM's Bishop circle (or its first method).
@@ -263,6 +280,10 @@ void print_results(const nlohmann::json& srm, const fs::path& folder) {
                 << " H, sliding-mass IoU " << c["mass_intersection_over_union"].get<double>();
     std::cout << "\n";
   }
+  if (srm.contains("mesh_passes"))
+    for (const auto& pass : srm["mesh_passes"])
+      std::cout << "  mesh " << pass["n_cells"].get<std::size_t>() << " cells, " << pass["n_dofs"].get<std::size_t>()
+                << " DOFs: FOS " << std::setprecision(3) << pass["fos"].get<double>() << "\n";
   for (const auto& warning : srm["warnings"]) std::cout << "  warning: " << warning.get<std::string>() << "\n";
   if (srm["solver"] == "sph")
     std::cout << "Results in " << folder.string()

@@ -33,6 +33,8 @@ std::vector<KeySpec> fem_solver_keys(const std::string& table, const std::string
               {"full", "reduced", "bbar"}),
       choices(fallback_text(key(table + ".parallel", K::string, "Which FE solver runs: auto (the distributed one under mpirun -np N with N > 1, else the serial one), serial (one process: the whole mesh, UMFPACK; under mpirun every rank would repeat the run, so auto is the choice there), or distributed (p4est mesh, Trilinos matrix and vectors, MUMPS direct solver; also on one rank, the same computation as on N ranks up to round-off)."), "\"auto\""),
               {"auto", "serial", "distributed"}),
+      fallback(range(key(table + ".adaptive_refinements", K::integer, "Passes of refinement over the mechanism (as OptumG2's adaptive meshing): after the " + analysis + " has run, the cells with the most plastic strain (integral of the equivalent plastic strain over the cell; only cells that yielded) are split into four and the whole " + analysis + " is repeated from zero stress on the refined mesh. The result is the last pass; every pass is reported (cells, DOFs, result): a mesh study along the shear bands."), 0.0, true, 6.0, true), defaults.adaptive_refinements),
+      fallback(range(key(table + ".adaptive_fraction", K::number, "Fraction of the cells split in each adaptive_refinements pass, those with the largest integral of the equivalent plastic strain (fewer if fewer yielded); each pass multiplies the cells by up to 1 + 3 x adaptive_fraction."), 0.0, false, 1.0, true), defaults.adaptive_fraction),
   };
 }
 
@@ -50,6 +52,9 @@ FemSolverSettings read_fem_solver(const TableReader& parent) {
   settings.iteration = table->string("iteration").value_or(settings.iteration);
   settings.integration = table->string("integration").value_or(settings.integration);
   settings.parallel = table->string("parallel").value_or(settings.parallel);
+  settings.adaptive_refinements =
+      static_cast<int>(table->integer("adaptive_refinements").value_or(settings.adaptive_refinements));
+  settings.adaptive_fraction = table->number("adaptive_fraction").value_or(settings.adaptive_fraction);
   return settings;
 }
 

@@ -90,6 +90,9 @@ class ReusableAmesos {
 
   // x = A⁻¹ rhs with the last factorisation; false when the solve fails or
   // gives no finite x.
+  // Drops the solver (its symbolic analysis belongs to the old pattern).
+  void forget() { solver_.reset(); }
+
   bool solve(Vector& rhs, Vector& x) {
     problem_.SetLHS(&x.trilinos_vector());
     problem_.SetRHS(&rhs.trilinos_vector());
@@ -168,6 +171,46 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
         if (cell->is_locally_owned() && in_refinement_zone(zone, cell->center())) cell->set_refine_flag();
       triangulation.execute_coarsening_and_refinement();
     }
+    setup_dofs();
+  }
+
+  std::size_t refine_plastic_cells(double fraction) override {
+    // Owned cells in cell-loop order (the order of `points`); the
+    // threshold from every rank's values.
+    std::vector<double> indicators(triangulation.n_locally_owned_active_cells());
+    for (std::size_t k = 0; k < indicators.size(); ++k) indicators[k] = points.plastic_strain_integral(k);
+    std::vector<double> all;
+    for (const auto& part : dealii::Utilities::MPI::all_gather(communicator, indicators))
+      all.insert(all.end(), part.begin(), part.end());
+    const double threshold = refinement_threshold(all, fraction);
+    std::size_t n_marked = 0, k = 0;
+    for (const auto& cell : triangulation.active_cell_iterators()) {
+      if (!cell->is_locally_owned()) continue;
+      const double indicator = indicators[k++];
+      if (indicator > 0.0 && indicator >= threshold) {
+        cell->set_refine_flag();
+        ++n_marked;
+      }
+    }
+    n_marked = dealii::Utilities::MPI::sum(n_marked, communicator);
+    if (n_marked == 0) return 0;
+    direct_solver.forget();
+    elastic_solver.forget();
+    matrix.clear();
+    elastic_matrix.clear();
+    anderson.clear();
+    // deal.II splits a few more, to keep neighbours within one level.
+    const auto n_before = triangulation.n_global_active_cells();
+    triangulation.execute_coarsening_and_refinement();
+    setup_dofs();
+    return (triangulation.n_global_active_cells() - n_before) / 3;
+  }
+
+  // DoFs, constraints, sparsity, vectors and F_ext on the current mesh.
+  void setup_dofs() {
+    using_predictor = false;
+    footing_x_dofs.clear();
+    footing_y_dofs.clear();
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(fe);
     owned = dof_handler.locally_owned_dofs();

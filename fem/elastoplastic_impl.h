@@ -68,6 +68,7 @@ struct ElastoplasticSolver::Impl {
   LoadPathResult advance(const LoadState& target, int n_increments);
   LoadPathResult reduce_strength(double target_factor, int n_increments, double smallest_increment);
   void reset(double strength_factor);
+  std::size_t refine_where_plastic(double fraction);
 
   // --- the discretisation --------------------------------------------------
   // Mesh, DoFs, constraints, matrix, F_ext (after build_models).
@@ -102,6 +103,13 @@ struct ElastoplasticSolver::Impl {
   virtual void start_footing() = 0;
   // Zero displacement, stress and history.
   virtual void clear_state() = 0;
+  // Splits the cells refinement_threshold(∫ ε̄^p dΩ of the committed state,
+  // fraction) marks (fem/elastoplastic_kernel.h), then distributes the DoFs
+  // and sets up constraints, matrices and F_ext on the refined mesh as
+  // setup_system does (the state is zero, the factorisations forgotten).
+  // Returns the number of cells split (on all ranks; a few more than
+  // marked where deal.II keeps neighbours within one level of each other).
+  virtual std::size_t refine_plastic_cells(double fraction) = 0;
 
   // --- results ---------------------------------------------------------------
   virtual std::size_t n_cells() const = 0;

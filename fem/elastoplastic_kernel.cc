@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 #include "fem/section_mesh.h"
 
@@ -264,6 +266,17 @@ bool in_refinement_zone(const RefinementZone& zone, const dealii::Point<2>& cent
   return centre.distance(a + t * ab) <= zone.radius;
 }
 
+double refinement_threshold(std::vector<double> indicators, double fraction) {
+  const auto n_plastic = static_cast<std::size_t>(
+      std::count_if(indicators.begin(), indicators.end(), [](double value) { return value > 0.0; }));
+  const auto wanted = static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(indicators.size()) - 1e-9));
+  const std::size_t n_marked = std::min(wanted, n_plastic);
+  if (n_marked == 0) return std::numeric_limits<double>::infinity();
+  std::nth_element(indicators.begin(), indicators.begin() + static_cast<std::ptrdiff_t>(n_marked - 1), indicators.end(),
+                   std::greater<>());
+  return indicators[n_marked - 1];
+}
+
 CellFields cell_fields(const QuadraturePointState* states, unsigned n_q) {
   CellFields fields;
   for (unsigned q = 0; q < n_q; ++q) {
@@ -325,6 +338,13 @@ std::vector<QuadraturePointState> QuadraturePointStore::states(bool last_iterate
     states[i].zone = last_iterate ? trial_zone_[i] : committed_zone_[i];
   }
   return states;
+}
+
+double QuadraturePointStore::plastic_strain_integral(std::size_t k) const {
+  double integral = 0.0;
+  for (std::size_t i = k * n_q_; i < (k + 1) * n_q_; ++i)
+    integral += committed_history_[i].equivalent_plastic_strain * weights_[i];
+  return integral;
 }
 
 }  // namespace slopelab::fem

@@ -134,6 +134,18 @@ std::vector<std::unique_ptr<ConstitutiveModel>> build_layer_models(const core::S
 // radius of the zone's segment.
 bool in_refinement_zone(const RefinementZone& zone, const dealii::Point<2>& centre);
 
+// Refinement over the mechanism (ElastoplasticSolver::refine_where_plastic):
+// the cells to split are those whose indicator (∫ ε̄^p dΩ of the cell, every
+// cell of every rank in `indicators`) is positive and at least the value
+// returned, the ⌈fraction · n⌉-th largest. The integral, not the mean, ranks
+// the cells: a shear band of width w crossing a cell of size h gives
+// ε̄^p ≈ δ / w over an area ≈ w h, so the large cells the band crosses come
+// first and the band's cells end up of about one size (equidistribution).
+// One threshold from all the values (deal.II's GridRefinement works per
+// process in the serial and by bisection in the p4est version) marks the
+// same cells on any number of ranks. +∞ when no cell is plastic.
+double refinement_threshold(std::vector<double> indicators, double fraction);
+
 // The state of the quadrature points of the cells one process assembles
 // (cell k of its cell loop, point q at k × n_q + q): the committed state
 // (the last converged increment) and the trial state (the current Newton
@@ -159,6 +171,9 @@ class QuadraturePointStore {
   std::size_t layer(std::size_t k) const { return cell_layer_[k]; }
   // Every point, committed or (last_iterate) trial.
   std::vector<QuadraturePointState> states(bool last_iterate) const;
+  // ∫ ε̄^p dΩ over cell k, committed state (m² per metre): the indicator of
+  // the refinement over the mechanism (refinement_threshold).
+  double plastic_strain_integral(std::size_t k) const;
 
  private:
   unsigned n_q_ = 0;

@@ -277,4 +277,10 @@ void ElastoplasticSolver::Impl::reset(double strength_factor) {
   committed_load = {};
 }
 
+std::size_t ElastoplasticSolver::Impl::refine_where_plastic(double fraction) {
+  const std::size_t n_split = refine_plastic_cells(fraction);
+  reset(committed_factor);
+  return n_split;
+}
+
 }  // namespace slopelab::fem

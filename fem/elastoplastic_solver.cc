@@ -150,6 +150,13 @@ class ReusableUmfpack {
     if (status != UMFPACK_OK) throw std::runtime_error("UMFPACK solve failed (status " + std::to_string(status) + ")");
   }
 
+  // Drops the factorisation and the symbolic analysis (the pattern changes).
+  void forget() {
+    if (numeric_) umfpack_dl_free_numeric(&numeric_);
+    if (symbolic_) umfpack_dl_free_symbolic(&symbolic_);
+    numeric_ = symbolic_ = nullptr;
+  }
+
  private:
   void analyse(const dealii::SparseMatrix<double>& matrix) {
     const std::size_t n = matrix.m();
@@ -193,7 +200,9 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
         face_quadrature(setup_.settings.degree + 1),
         kernel(fe, quadrature.size(), setup_.settings.degree, setup_.settings.integration == "bbar") {}
 
-  dealii::Triangulation<2> triangulation;
+  // Neighbours within one level across vertices too, as p4est keeps them
+  // (the distributed solver): the same refined meshes from the same marks.
+  dealii::Triangulation<2> triangulation{dealii::Triangulation<2>::limit_level_difference_at_vertices};
   dealii::FESystem<2> fe;
   dealii::DoFHandler<2> dof_handler;
   dealii::QGauss<2> quadrature;
@@ -249,6 +258,39 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   void setup_system() override {
     build_section_mesh(section, setup.settings.mesh_size, triangulation, setup.side_points);
     refine_zones();
+    setup_dofs();
+  }
+
+  std::size_t refine_plastic_cells(double fraction) override {
+    std::vector<double> indicators(triangulation.n_active_cells());
+    for (std::size_t k = 0; k < indicators.size(); ++k) indicators[k] = points.plastic_strain_integral(k);
+    const double threshold = refinement_threshold(indicators, fraction);
+    std::size_t n_marked = 0;
+    for (const auto& cell : triangulation.active_cell_iterators())
+      if (indicators[cell->active_cell_index()] > 0.0 && indicators[cell->active_cell_index()] >= threshold) {
+        cell->set_refine_flag();
+        ++n_marked;
+      }
+    if (n_marked == 0) return 0;
+    // The matrices let go of the old pattern and the factorisations of the
+    // old matrices before the DoFs change.
+    direct_solver.forget();
+    elastic_solver.forget();
+    matrix.clear();
+    elastic_matrix.clear();
+    anderson.clear();
+    // deal.II splits a few more, to keep neighbours within one level.
+    const auto n_before = triangulation.n_active_cells();
+    triangulation.execute_coarsening_and_refinement();
+    setup_dofs();
+    return (triangulation.n_active_cells() - n_before) / 3;
+  }
+
+  // DoFs, constraints, sparsity, vectors and F_ext on the current mesh.
+  void setup_dofs() {
+    using_predictor = false;
+    footing_x_dofs.clear();
+    footing_y_dofs.clear();
     dof_handler.reinit(triangulation);
     dof_handler.distribute_dofs(fe);
     n_q = quadrature.size();
@@ -618,6 +660,7 @@ ElastoplasticSolver::ElastoplasticSolver(const core::Section& section, const Ela
 ElastoplasticSolver::~ElastoplasticSolver() = default;
 
 void ElastoplasticSolver::reset(double strength_factor) { impl_->reset(strength_factor); }
+std::size_t ElastoplasticSolver::refine_where_plastic(double fraction) { return impl_->refine_where_plastic(fraction); }
 
 LoadPathResult ElastoplasticSolver::advance(const LoadState& target, int n_increments) {
   return impl_->advance(target, n_increments);

@@ -109,6 +109,14 @@ class ElastoplasticSolver {
   // (the mesh and the loads are kept).
   void reset(double strength_factor);
 
+  // Refinement over the mechanism (adaptive_refinements in [footing.fem],
+  // [srm.fem]): the `fraction` of the cells with the largest ∫ ε̄^p dΩ in
+  // the committed state (only cells that yielded) are split into four, the
+  // DoFs distributed anew, and the solver reset to zero state at the
+  // committed F — the analysis is then repeated from the start on the
+  // refined mesh. Returns the number of cells split (0: nothing yielded).
+  std::size_t refine_where_plastic(double fraction);
+
   // Loads from the committed state to `target` in `settings.load_steps`
   // equal increments, each solved by Newton's method with a backtracking line
   // search; an increment that does not converge within max_iterations is

@@ -95,6 +95,9 @@ class TrialRunner {
 
   const ElastoplasticSolver& solver() const { return *solver_; }
   double committed_factor() const { return solver_->strength_factor(); }
+  // Refinement over the mechanism from the committed state (the highest
+  // stable factor, whose plastic strain marks the forming slip band).
+  std::size_t refine_where_plastic(double fraction) { return solver_->refine_where_plastic(fraction); }
   const core::Point& crest() const { return crest_; }
 
  private:
@@ -139,20 +142,16 @@ class TrialRunner {
 
 }  // namespace
 
-SrmResult run_strength_reduction(const core::Case& study_case, const core::PorePressureField& water,
-                                 const SrmOptions& options) {
-  const auto start = Clock::now();
+namespace {
+
+// One search for the FOS on the runner's mesh from `bracket`: the trials,
+// the bracket, the displacement jump and the slip line into `result`.
+void search_factor_of_safety(const core::Case& study_case, TrialRunner& runner, const SrmOptions& options,
+                             std::pair<double, double> bracket, SrmResult& result) {
   const core::SrmSettings& settings = *study_case.srm;
-  TrialRunner runner(study_case, water, options);
-  SrmResult result;
-  result.crest = runner.crest();
-  result.n_cells = runner.solver().n_cells();
-  result.n_dofs = runner.solver().n_dofs();
-  result.n_mpi_ranks = runner.solver().n_ranks();
-  if (options.progress)
-    std::cout << "  FE strength reduction: " << result.n_cells << " cells, " << result.n_dofs << " DOFs, "
-              << settings.fem.model << ", degree " << settings.fem.degree
-              << (result.n_mpi_ranks > 1 ? ", " + std::to_string(result.n_mpi_ranks) + " MPI ranks" : "") << "\n";
+  result.trials.clear();
+  result.warnings.clear();
+  result.slip_line_source = SrmResult{}.slip_line_source;
 
   double stable = 0.0, failing = 0.0;
   SrmTrial highest_stable, lowest_failing;
@@ -203,7 +202,7 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
 
   // The lower end: gravity from zero stress at F_low, F_low / 1.5, … until
   // stable.
-  double low = settings.bracket.first, high = settings.bracket.second;
+  double low = bracket.first, high = bracket.second;
   for (;;) {
     check_budget();
     if (account(runner.run_from_zero(low))) break;
@@ -258,6 +257,47 @@ SrmResult run_strength_reduction(const core::Case& study_case, const core::PoreP
       result.slip_line_source = "the last converged increment (the failed increment's iterate bounds no sliding mass)";
   }
   for (const SrmTrial& trial : result.trials) result.newton_iterations += trial.iterations;
+}
+
+}  // namespace
+
+SrmResult run_strength_reduction(const core::Case& study_case, const core::PorePressureField& water,
+                                 const SrmOptions& options) {
+  const auto start = Clock::now();
+  const core::SrmSettings& settings = *study_case.srm;
+  TrialRunner runner(study_case, water, options);
+  SrmResult result;
+  result.crest = runner.crest();
+  result.n_mpi_ranks = runner.solver().n_ranks();
+  std::pair<double, double> bracket = settings.bracket;
+  std::size_t cells_split = 0;
+  for (int pass = 0;; ++pass) {
+    const auto pass_start = Clock::now();
+    result.n_cells = runner.solver().n_cells();
+    result.n_dofs = runner.solver().n_dofs();
+    if (options.progress)
+      std::cout << "  FE strength reduction" << (pass > 0 ? ", refinement pass " + std::to_string(pass) : std::string())
+                << ": " << result.n_cells << " cells, " << result.n_dofs << " DOFs, " << settings.fem.model
+                << ", degree " << settings.fem.degree
+                << (result.n_mpi_ranks > 1 ? ", " + std::to_string(result.n_mpi_ranks) + " MPI ranks" : "") << "\n";
+    const int iterations_before = result.newton_iterations;
+    search_factor_of_safety(study_case, runner, options, bracket, result);
+    result.mesh_passes.push_back({result.n_cells, result.n_dofs, cells_split, result.fos, result.stable_factor,
+                                  result.failing_factor, result.newton_iterations - iterations_before,
+                                  seconds_since(pass_start)});
+    if (options.progress && settings.fem.adaptive_refinements > 0)
+      std::cout << "  pass " << pass << ": FOS = " << std::setprecision(4) << result.fos << "\n" << std::defaultfloat;
+    if (pass == settings.fem.adaptive_refinements) break;
+    cells_split = runner.refine_where_plastic(settings.fem.adaptive_fraction);
+    if (cells_split == 0) {
+      result.warnings.push_back("refinement over the mechanism stopped after pass " + std::to_string(pass) +
+                                ": no cell yielded");
+      break;
+    }
+    // A finer mesh gives a FOS a little lower (a lower limit load) as a
+    // rule; the search moves either end if it is not.
+    bracket = {result.stable_factor / 1.05, result.failing_factor};
+  }
   result.linear_solver = runner.solver().linear_solver_statistics();
   result.elapsed_s = seconds_since(start);
   return result;

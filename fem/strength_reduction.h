@@ -46,6 +46,16 @@ struct SrmTrial {
   std::vector<Increment> path;
 };
 
+// One pass of the refinement over the mechanism ([srm.fem]
+// adaptive_refinements): the mesh the search ran on and its result.
+struct SrmMeshPass {
+  std::size_t n_cells = 0, n_dofs = 0;
+  std::size_t cells_split = 0;  // before this pass (0 for the first)
+  double fos = 0.0, stable_factor = 0.0, failing_factor = 0.0;
+  int newton_iterations = 0;
+  double elapsed_s = 0.0;
+};
+
 struct SrmResult {
   double fos = 0.0;              // midpoint of the final bracket
   double stable_factor = 0.0;    // highest stable F
@@ -60,6 +70,9 @@ struct SrmResult {
   int newton_iterations = 0;                                  // all trials
   ElastoplasticSolver::LinearSolverStatistics linear_solver;  // all trials
   double elapsed_s = 0.0;
+  // Every pass, the first on the case's mesh; the fields above are the last
+  // pass's (trials, FOS, slip line, mesh), the iteration count all passes'.
+  std::vector<SrmMeshPass> mesh_passes;
   std::vector<std::string> warnings;
 };
 

@@ -39,6 +39,64 @@ BearingCapacityReading read_bearing_capacity(const std::vector<FootingCurvePoint
   return core::read_bearing_capacity(points, width, criterion, settlement_ratio);
 }
 
+namespace {
+
+// Gravity and the surcharge (the footing nodes free), then the settlement
+// steps: result's curve, bearing capacity, stop reason (this pass) and
+// iteration counts (added). No equilibrium under gravity, or not one
+// settlement step, is std::runtime_error.
+void push_footing(ElastoplasticSolver& solver, const core::FootingSettings& settings, const FootingOptions& options,
+                  int pass, FootingResult& result) {
+  result.curve.clear();
+  result.stop_reason.clear();
+  const LoadPathResult gravity = solver.advance({1.0, 0.0}, settings.fem.load_steps);
+  result.newton_iterations += gravity.n_iterations;
+  result.elastic_iterations += gravity.n_elastic_iterations;
+  if (!gravity.converged)
+    throw std::runtime_error("strip footing: no equilibrium under gravity and the surcharge before the footing "
+                             "was pushed: " + gravity.failure);
+
+  // Settlement steps; the model's footing carries model_width of B.
+  const double model_width = result.footing_x_max - result.footing_x_min;
+  result.curve.push_back({0.0, result.surcharge, gravity.n_iterations, gravity.n_cutbacks});
+  for (int step = 1; step <= settings.steps; ++step) {
+    const double settlement = settings.settlement * step / settings.steps;
+    const LoadPathResult path = solver.advance({1.0, settlement}, 1);
+    result.newton_iterations += path.n_iterations;
+    result.elastic_iterations += path.n_elastic_iterations;
+    if (!path.converged) {
+      result.stop_reason = path.failure;
+      break;
+    }
+    const double pressure = result.surcharge + solver.footing_force() / model_width;
+    result.curve.push_back({settlement, pressure, path.n_iterations, path.n_cutbacks});
+    if (options.progress)
+      std::cout << "  s = " << std::fixed << std::setprecision(4) << settlement << " m  q = " << std::setprecision(2)
+                << pressure / 1e3 << " kPa  " << path.n_iterations << " iterations, " << path.n_cutbacks
+                << " cut-backs\n"
+                << std::defaultfloat;
+    if (options.progress && path.n_cutbacks > 0) {
+      // Where Newton struggled: the residuals of each attempted increment.
+      for (const IncrementLog& attempt : path.increments) {
+        std::cout << "    " << (attempt.converged ? "converged" : "cut back ") << ", relative residual:";
+        for (double r : attempt.residual_history) std::cout << " " << std::setprecision(2) << r;
+        std::cout << std::defaultfloat << "\n";
+      }
+    }
+  }
+  result.reached_final_settlement = result.stop_reason.empty();
+  if (!result.reached_final_settlement)
+    result.warnings.push_back((settings.fem.adaptive_refinements > 0 ? "pass " + std::to_string(pass) + ": " : std::string()) +
+                              "the solver found no equilibrium beyond s = " + format(result.curve.back().settlement) +
+                              " m (" + result.stop_reason + "); the curve ends there");
+  if (result.curve.size() < 2)
+    throw std::runtime_error("strip footing: not one settlement step converged: " + result.stop_reason);
+  result.bearing_capacity =
+      read_bearing_capacity(result.curve, settings.width, settings.criterion, settings.settlement_ratio);
+}
+
+}  // namespace
+
 FootingResult run_strip_footing(const core::Case& study_case, const core::PorePressureField& water,
                                 const FootingOptions& options) {
   const auto start = Clock::now();
@@ -99,58 +157,40 @@ FootingResult run_strip_footing(const core::Case& study_case, const core::PorePr
       setup.refinements.push_back({edge, edge, width / std::pow(2.0, level - 1)});
   }
   ElastoplasticSolver solver(section, setup);
-  result.n_cells = solver.n_cells();
-  result.n_dofs = solver.n_dofs();
   result.n_mpi_ranks = solver.n_ranks();
-  if (options.progress)
-    std::cout << "  FE strip footing: B = " << width << " m" << (result.half_model ? " (half model)" : "") << ", "
-              << (settings.rough ? "rough" : "smooth") << ", " << result.n_cells << " cells, " << result.n_dofs
-              << " DOFs, " << settings.fem.model << ", degree " << settings.fem.degree << "\n";
-
-  // Gravity and surcharge, the footing nodes free.
-  const LoadPathResult gravity = solver.advance({1.0, 0.0}, settings.fem.load_steps);
-  result.newton_iterations += gravity.n_iterations;
-  result.elastic_iterations += gravity.n_elastic_iterations;
-  if (!gravity.converged)
-    throw std::runtime_error("strip footing: no equilibrium under gravity and the surcharge before the footing "
-                             "was pushed: " + gravity.failure);
-
-  // Settlement steps; the model's footing carries model_width of B.
-  const double model_width = result.footing_x_max - result.footing_x_min;
-  result.curve.push_back({0.0, result.surcharge, gravity.n_iterations, gravity.n_cutbacks});
-  for (int step = 1; step <= settings.steps; ++step) {
-    const double settlement = settings.settlement * step / settings.steps;
-    const LoadPathResult path = solver.advance({1.0, settlement}, 1);
-    result.newton_iterations += path.n_iterations;
-    result.elastic_iterations += path.n_elastic_iterations;
-    if (!path.converged) {
-      result.stop_reason = path.failure;
+  std::size_t cells_split = 0;
+  for (int pass = 0;; ++pass) {
+    const auto pass_start = Clock::now();
+    result.n_cells = solver.n_cells();
+    result.n_dofs = solver.n_dofs();
+    if (options.progress)
+      std::cout << "  FE strip footing" << (pass > 0 ? ", refinement pass " + std::to_string(pass) : std::string())
+                << ": B = " << width << " m" << (result.half_model ? " (half model)" : "") << ", "
+                << (settings.rough ? "rough" : "smooth") << ", " << result.n_cells << " cells, " << result.n_dofs
+                << " DOFs, " << settings.fem.model << ", degree " << settings.fem.degree << "\n";
+    const int iterations_before = result.newton_iterations;
+    push_footing(solver, settings, options, pass, result);
+    FootingMeshPass record;
+    record.n_cells = result.n_cells;
+    record.n_dofs = result.n_dofs;
+    record.cells_split = cells_split;
+    record.bearing_capacity = result.bearing_capacity;
+    record.reached_final_settlement = result.reached_final_settlement;
+    record.newton_iterations = result.newton_iterations - iterations_before;
+    record.elapsed_s = std::chrono::duration<double>(Clock::now() - pass_start).count();
+    result.mesh_passes.push_back(record);
+    if (options.progress && settings.fem.adaptive_refinements > 0)
+      std::cout << "  pass " << pass << ": q_u = " << std::setprecision(5) << result.bearing_capacity.q_u / 1e3
+                << " kPa (" << result.bearing_capacity.criterion << " at s = " << result.bearing_capacity.settlement
+                << " m)\n" << std::defaultfloat;
+    if (pass == settings.fem.adaptive_refinements) break;
+    cells_split = solver.refine_where_plastic(settings.fem.adaptive_fraction);
+    if (cells_split == 0) {
+      result.warnings.push_back("refinement over the mechanism stopped after pass " + std::to_string(pass) +
+                                ": no cell yielded");
       break;
     }
-    const double pressure = result.surcharge + solver.footing_force() / model_width;
-    result.curve.push_back({settlement, pressure, path.n_iterations, path.n_cutbacks});
-    if (options.progress)
-      std::cout << "  s = " << std::fixed << std::setprecision(4) << settlement << " m  q = " << std::setprecision(2)
-                << pressure / 1e3 << " kPa  " << path.n_iterations << " iterations, " << path.n_cutbacks
-                << " cut-backs\n"
-                << std::defaultfloat;
-    if (options.progress && path.n_cutbacks > 0) {
-      // Where Newton struggled: the residuals of each attempted increment.
-      for (const IncrementLog& attempt : path.increments) {
-        std::cout << "    " << (attempt.converged ? "converged" : "cut back ") << ", relative residual:";
-        for (double r : attempt.residual_history) std::cout << " " << std::setprecision(2) << r;
-        std::cout << std::defaultfloat << "\n";
-      }
-    }
   }
-  result.reached_final_settlement = result.stop_reason.empty();
-  if (!result.reached_final_settlement)
-    result.warnings.push_back("the solver found no equilibrium beyond s = " + format(result.curve.back().settlement) +
-                              " m (" + result.stop_reason + "); the curve ends there");
-  if (result.curve.size() < 2)
-    throw std::runtime_error("strip footing: not one settlement step converged: " + result.stop_reason);
-  result.bearing_capacity =
-      read_bearing_capacity(result.curve, width, settings.criterion, settings.settlement_ratio);
   if (options.vtu_path) solver.write_vtu(*options.vtu_path, false);
   result.lu_factorisations = solver.linear_solver_statistics().factorisations;
   result.linear_solver = solver.linear_solver_statistics().method;

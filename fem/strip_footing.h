@@ -38,6 +38,17 @@ using core::BearingCapacityReading;
 BearingCapacityReading read_bearing_capacity(const std::vector<FootingCurvePoint>& curve, double width,
                                              const std::string& criterion, double settlement_ratio);
 
+// One pass of the refinement over the mechanism ([footing.fem]
+// adaptive_refinements): the mesh it ran on and what it gave.
+struct FootingMeshPass {
+  std::size_t n_cells = 0, n_dofs = 0;
+  std::size_t cells_split = 0;  // before this pass (0 for the first)
+  BearingCapacityReading bearing_capacity;
+  bool reached_final_settlement = false;
+  int newton_iterations = 0;
+  double elapsed_s = 0.0;
+};
+
 struct FootingResult {
   std::vector<FootingCurvePoint> curve;  // from the state after gravity (s = 0)
   BearingCapacityReading bearing_capacity;
@@ -53,6 +64,9 @@ struct FootingResult {
   int elastic_iterations = 0;  // of those, elastic-stiffness iterations ([footing.fem] iteration)
   long lu_factorisations = 0;  // numeric LU factorisations of the tangent (one per Newton step)
   double elapsed_s = 0.0;
+  // Every pass, the first on the case's mesh; the fields above are the
+  // last pass's (n_cells, n_dofs: its mesh; the iteration counts: all passes).
+  std::vector<FootingMeshPass> mesh_passes;
   std::vector<std::string> warnings;
 };
 

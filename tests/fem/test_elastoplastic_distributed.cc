@@ -79,6 +79,26 @@ TEST(DistributedElastoplastic, ElasticStiffnessFootingOnOneRankIsTheSerialOne) {
         << i;
 }
 
+// The refinement over the mechanism marks from one threshold over every
+// rank's cells (fem::refinement_threshold), and p4est splits the cells the
+// serial Triangulation splits: the same meshes pass by pass, the same curve.
+TEST(DistributedElastoplastic, RefinementOverTheMechanismOnOneRankIsTheSerialOne) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case = coarse_footing(4, 0.01);
+  study_case.footing->fem.adaptive_refinements = 1;
+  const auto [serial, distributed] = serial_and_distributed(study_case);
+  ASSERT_EQ(serial.mesh_passes.size(), 2u);
+  ASSERT_EQ(distributed.mesh_passes.size(), 2u);
+  EXPECT_GT(serial.mesh_passes[1].cells_split, 0u);
+  for (std::size_t pass = 0; pass < 2; ++pass) {
+    EXPECT_EQ(distributed.mesh_passes[pass].n_cells, serial.mesh_passes[pass].n_cells) << pass;
+    EXPECT_EQ(distributed.mesh_passes[pass].n_dofs, serial.mesh_passes[pass].n_dofs) << pass;
+    EXPECT_NEAR(distributed.mesh_passes[pass].bearing_capacity.q_u, serial.mesh_passes[pass].bearing_capacity.q_u,
+                1e-7 * serial.mesh_passes[pass].bearing_capacity.q_u)
+        << pass;
+  }
+}
+
 TEST(DistributedElastoplastic, StrengthReductionOnOneRankIsTheSerialOne) {
   const fem::ElastoplasticSession session;
   core::Case study_case = core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/tests/fem_mpi/srm-gl-coarse.toml");

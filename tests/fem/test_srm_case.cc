@@ -98,6 +98,24 @@ TEST(SrmCase, IterationIsRead) {
   EXPECT_EQ(read_case_text(base_case, "case.toml").srm, std::nullopt);
 }
 
+TEST(SrmCase, AdaptiveRefinementIsRead) {
+  const auto study_case = read_case_text(std::string(base_case) +
+                                             "[footing]\nwidth = 2.0\nsettlement = 0.4\n[footing.fem]\n"
+                                             "adaptive_refinements = 3\nadaptive_fraction = 0.4\n",
+                                         "case.toml");
+  ASSERT_TRUE(study_case.footing);
+  EXPECT_EQ(study_case.footing->fem.adaptive_refinements, 3);
+  EXPECT_DOUBLE_EQ(study_case.footing->fem.adaptive_fraction, 0.4);
+  const auto defaults = read_case_text(std::string(base_case) + "[srm]\n", "case.toml");
+  EXPECT_EQ(defaults.srm->fem.adaptive_refinements, 0);
+  EXPECT_DOUBLE_EQ(defaults.srm->fem.adaptive_fraction, 0.25);
+}
+
+TEST(SrmCase, AdaptiveFractionOutOfRange) {
+  expect_error("[srm]\n[srm.fem]\nadaptive_fraction = 0.0\n", 17, "srm.fem.adaptive_fraction", "expected 0 < adaptive_fraction <= 1");
+  expect_error("[srm]\n[srm.fem]\nadaptive_refinements = 7\n", 17, "srm.fem.adaptive_refinements", "expected 0 <= adaptive_refinements <= 6");
+}
+
 TEST(SrmCase, UnknownKeyInFem) {
   expect_error("[srm]\n[srm.fem]\nmesh_sise = 1.0\n", 17, "srm.fem.mesh_sise", "did you mean 'mesh_size'?");
 }

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "core/case.h"
 #include "core/dry.h"
+#include "fem/elastoplastic_kernel.h"
 #include "fem/elastoplastic_session.h"
 #include "fem/strip_footing.h"
 
@@ -149,6 +151,55 @@ TEST(StripFooting, SmoothFootingOnWeightlessSandNearPrandtlReissner) {
   // Measured 18.97 (+3.1 %) on the plateau.
   EXPECT_EQ(result.bearing_capacity.criterion, "plateau") << result.bearing_capacity.explanation;
   EXPECT_NEAR(result.bearing_capacity.q_u / result.surcharge, n_q, 0.05 * n_q);
+}
+
+// The marking of the refinement over the mechanism: the ⌈fraction · n⌉
+// largest indicators, never a cell that did not yield.
+TEST(RefinementOverTheMechanism, ThresholdMarksTheLargestIndicatorsOfYieldedCellsOnly) {
+  const std::vector<double> indicators{0.0, 5.0, 3.0, 1.0, 0.0, 2.0};
+  EXPECT_DOUBLE_EQ(fem::refinement_threshold(indicators, 0.5), 2.0);   // 5, 3, 2
+  EXPECT_DOUBLE_EQ(fem::refinement_threshold(indicators, 0.1), 5.0);   // ⌈0.6⌉ = 1
+  EXPECT_DOUBLE_EQ(fem::refinement_threshold(indicators, 1.0), 1.0);   // the four that yielded
+  EXPECT_TRUE(std::isinf(fem::refinement_threshold({0.0, 0.0}, 0.5)));  // nothing yielded
+}
+
+// The undrained footing with one refinement level only (none at the edge):
+// each pass over the mechanism splits a quarter of the cells (every split
+// cell becomes four), q_u approaches 2 + π from above pass by pass (the FE
+// limit load on a finer mesh is lower), and the last pass is within 3 %
+// where the first is not (measured: 5.431, 5.274, 5.212 against 5.142).
+TEST(RefinementOverTheMechanism, UndrainedFootingApproachesPrandtlPassByPass) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case = coarse_undrained_footing();
+  study_case.footing->refinement_levels = 1;
+  study_case.footing->fem.adaptive_refinements = 2;
+  study_case.footing->fem.adaptive_fraction = 0.25;
+  const core::Dry dry;
+  const fem::FootingResult result = fem::run_strip_footing(study_case, dry, {});
+  ASSERT_EQ(result.mesh_passes.size(), 3u);
+  const double prandtl = (2.0 + pi) * 100e3;
+  for (std::size_t pass = 0; pass < result.mesh_passes.size(); ++pass) {
+    const fem::FootingMeshPass& mesh = result.mesh_passes[pass];
+    EXPECT_TRUE(mesh.reached_final_settlement) << pass;
+    std::cout << "pass " << pass << ": " << mesh.n_cells << " cells, " << mesh.n_dofs << " DOFs, q_u / c_u "
+              << mesh.bearing_capacity.q_u / 100e3 << " (" << mesh.bearing_capacity.criterion << ")\n";
+    if (pass == 0) continue;
+    const fem::FootingMeshPass& before = result.mesh_passes[pass - 1];
+    EXPECT_GT(mesh.cells_split, 0u);
+    // A quarter marked, and a few more split to keep neighbouring cells
+    // within one level (699 cells, not 690, in pass 2).
+    const double marked = std::ceil(0.25 * static_cast<double>(before.n_cells));
+    EXPECT_GE(static_cast<double>(mesh.cells_split), marked);
+    EXPECT_LE(static_cast<double>(mesh.cells_split), 1.05 * marked);
+    EXPECT_EQ(mesh.n_cells, before.n_cells + 3 * mesh.cells_split);
+    EXPECT_LT(mesh.bearing_capacity.q_u, before.bearing_capacity.q_u) << pass;
+    EXPECT_GT(mesh.bearing_capacity.q_u, 0.99 * prandtl) << pass;
+  }
+  EXPECT_GT(result.mesh_passes.front().bearing_capacity.q_u, 1.03 * prandtl);
+  EXPECT_LT(result.mesh_passes.back().bearing_capacity.q_u, 1.03 * prandtl);
+  // The result is the last pass.
+  EXPECT_EQ(result.n_cells, result.mesh_passes.back().n_cells);
+  EXPECT_DOUBLE_EQ(result.bearing_capacity.q_u, result.mesh_passes.back().bearing_capacity.q_u);
 }
 
 TEST(StripFooting, FootingEdgeOffTheSurfaceVerticesIsACaseError) {
