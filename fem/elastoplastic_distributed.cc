@@ -175,23 +175,12 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   std::size_t refine_plastic_cells(double fraction) override {
-    // Owned cells in cell-loop order (the order of `points`); the
-    // threshold from every rank's values.
-    std::vector<double> indicators(triangulation.n_locally_owned_active_cells());
-    for (std::size_t k = 0; k < indicators.size(); ++k) indicators[k] = points.plastic_strain_integral(k);
+    // The threshold from every rank's cells.
+    const std::vector<double> integrals = plastic_strain_integrals(points);
     std::vector<double> all;
-    for (const auto& part : dealii::Utilities::MPI::all_gather(communicator, indicators))
+    for (const auto& part : dealii::Utilities::MPI::all_gather(communicator, integrals))
       all.insert(all.end(), part.begin(), part.end());
-    const double threshold = refinement_threshold(all, fraction);
-    std::size_t n_marked = 0, k = 0;
-    for (const auto& cell : triangulation.active_cell_iterators()) {
-      if (!cell->is_locally_owned()) continue;
-      const double indicator = indicators[k++];
-      if (indicator > 0.0 && indicator >= threshold) {
-        cell->set_refine_flag();
-        ++n_marked;
-      }
-    }
+    std::size_t n_marked = flag_plastic_cells(triangulation, integrals, refinement_threshold(all, fraction));
     n_marked = dealii::Utilities::MPI::sum(n_marked, communicator);
     if (n_marked == 0) return 0;
     direct_solver.forget();
@@ -424,7 +413,8 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
 
   bool solve_elastic_step(bool plain) override {
     if (!elastic_matrix_current) {
-      assemble_elastic_matrix();
+      assemble_elastic_matrix(dof_handler, quadrature, kernel, layer_models, points,
+                              footing_active ? footing_constraints : constraints, elastic_matrix);
       ++n_factorisations;
       if (!elastic_solver.factorize(elastic_matrix, solver_type)) return false;
       elastic_matrix_current = true;
@@ -435,23 +425,6 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     if (plain) anderson.clear();
     anderson.accelerate(solution, step);
     return true;
-  }
-
-  // K_e = ∫ B̄ᵀ D_e B̄ over the owned cells, with the active constraints.
-  void assemble_elastic_matrix() {
-    const dealii::AffineConstraints<double>& active = footing_active ? footing_constraints : constraints;
-    dealii::FEValues<2> fe_values(fe, quadrature, kernel.update_flags());
-    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    elastic_matrix = 0.0;
-    std::size_t k = 0;
-    for (const auto& cell : dof_handler.active_cell_iterators()) {
-      if (!cell->is_locally_owned()) continue;
-      fe_values.reinit(cell);
-      kernel.assemble_elastic_matrix(fe_values, cell->center(), cell->diameter(), *layer_models[points.layer(k++)]);
-      cell->get_dof_indices(dofs);
-      active.distribute_local_to_global(kernel.local_matrix, dofs, elastic_matrix);
-    }
-    elastic_matrix.compress(dealii::VectorOperation::add);
   }
 
   void commit_iterate() override {

@@ -277,6 +277,27 @@ double refinement_threshold(std::vector<double> indicators, double fraction) {
   return indicators[n_marked - 1];
 }
 
+std::vector<double> plastic_strain_integrals(const QuadraturePointStore& points) {
+  const std::size_t n_cells = points.points_per_cell() > 0 ? points.n_points() / points.points_per_cell() : 0;
+  std::vector<double> integrals(n_cells);
+  for (std::size_t k = 0; k < n_cells; ++k) integrals[k] = points.plastic_strain_integral(k);
+  return integrals;
+}
+
+std::size_t flag_plastic_cells(dealii::Triangulation<2>& triangulation, const std::vector<double>& integrals,
+                               double threshold) {
+  std::size_t n_flagged = 0, k = 0;
+  for (const auto& cell : triangulation.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    const double integral = integrals[k++];
+    if (integral > 0.0 && integral >= threshold) {
+      cell->set_refine_flag();
+      ++n_flagged;
+    }
+  }
+  return n_flagged;
+}
+
 CellFields cell_fields(const QuadraturePointState* states, unsigned n_q) {
   CellFields fields;
   for (unsigned q = 0; q < n_q; ++q) {

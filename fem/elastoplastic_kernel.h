@@ -9,10 +9,13 @@
 // (fem/elastoplastic_distributed.cc, p4est + Trilinos) both assemble with
 // them, so that they solve the same discrete equations.
 #include <deal.II/base/point.h>
+#include <deal.II/base/quadrature.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/grid/tria.h>
 #include <deal.II/fe/fe_system.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
 
@@ -185,6 +188,42 @@ class QuadraturePointStore {
   std::vector<StressTensor> committed_stress_, trial_stress_;
   std::vector<ReturnZone> committed_zone_, trial_zone_;
 };
+
+// The cells of this process in the order of its cell loop (every cell for
+// the serial solver, the locally owned ones for the distributed solver):
+// the order of QuadraturePointStore. Both solvers use these loops, so that
+// their assembly and marking code is written once.
+
+// K_e = ∫ B̄ᵀ D_e B̄ over this process's cells with `constraints` (the
+// matrix of the elastic-stiffness iterations); `matrix` a deal.II or a
+// Trilinos sparse matrix on the pattern of the tangent.
+template <class Matrix>
+void assemble_elastic_matrix(const dealii::DoFHandler<2>& dof_handler, const dealii::Quadrature<2>& quadrature,
+                             CellKernel& kernel, const std::vector<std::unique_ptr<ConstitutiveModel>>& layer_models,
+                             const QuadraturePointStore& points, const dealii::AffineConstraints<double>& constraints,
+                             Matrix& matrix) {
+  dealii::FEValues<2> fe_values(dof_handler.get_fe(), quadrature, kernel.update_flags());
+  std::vector<dealii::types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
+  matrix = 0.0;
+  std::size_t k = 0;
+  for (const auto& cell : dof_handler.active_cell_iterators()) {
+    if (!cell->is_locally_owned()) continue;
+    fe_values.reinit(cell);
+    kernel.assemble_elastic_matrix(fe_values, cell->center(), cell->diameter(), *layer_models[points.layer(k++)]);
+    cell->get_dof_indices(dofs);
+    constraints.distribute_local_to_global(kernel.local_matrix, dofs, matrix);
+  }
+  matrix.compress(dealii::VectorOperation::add);
+}
+
+// ∫ ε̄^p dΩ of every cell of this process (QuadraturePointStore order).
+std::vector<double> plastic_strain_integrals(const QuadraturePointStore& points);
+
+// Sets the refine flag of this process's cells whose integral (of
+// plastic_strain_integrals) is positive and reaches `threshold`
+// (refinement_threshold); returns how many.
+std::size_t flag_plastic_cells(dealii::Triangulation<2>& triangulation, const std::vector<double>& integrals,
+                               double threshold);
 
 // Per-cell output fields of the VTU files from the states of its n_q
 // quadrature points: mean equivalent plastic strain, worst return zone,

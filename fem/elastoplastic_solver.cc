@@ -262,15 +262,8 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   std::size_t refine_plastic_cells(double fraction) override {
-    std::vector<double> indicators(triangulation.n_active_cells());
-    for (std::size_t k = 0; k < indicators.size(); ++k) indicators[k] = points.plastic_strain_integral(k);
-    const double threshold = refinement_threshold(indicators, fraction);
-    std::size_t n_marked = 0;
-    for (const auto& cell : triangulation.active_cell_iterators())
-      if (indicators[cell->active_cell_index()] > 0.0 && indicators[cell->active_cell_index()] >= threshold) {
-        cell->set_refine_flag();
-        ++n_marked;
-      }
+    const std::vector<double> integrals = plastic_strain_integrals(points);
+    const std::size_t n_marked = flag_plastic_cells(triangulation, integrals, refinement_threshold(integrals, fraction));
     if (n_marked == 0) return 0;
     // The matrices let go of the old pattern and the factorisations of the
     // old matrices before the DoFs change.
@@ -486,7 +479,9 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
 
   bool solve_elastic_step(bool plain) override {
     if (!elastic_matrix_current) {
-      assemble_elastic_matrix();
+      // The active constraints (not the predictor's).
+      assemble_elastic_matrix(dof_handler, quadrature, kernel, layer_models, points,
+                              footing_active ? footing_constraints : constraints, elastic_matrix);
       ++n_factorisations;
       if (!elastic_solver.factorize(elastic_matrix)) return false;
       elastic_matrix_current = true;
@@ -497,21 +492,6 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
     if (plain) anderson.clear();
     anderson.accelerate(solution, step);
     return true;
-  }
-
-  // K_e = ∫ B̄ᵀ D_e B̄ with the active constraints (not the predictor's).
-  void assemble_elastic_matrix() {
-    const dealii::AffineConstraints<double>& active = footing_active ? footing_constraints : constraints;
-    dealii::FEValues<2> fe_values(fe, quadrature, kernel.update_flags());
-    std::vector<dealii::types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    elastic_matrix = 0.0;
-    for (const auto& cell : dof_handler.active_cell_iterators()) {
-      fe_values.reinit(cell);
-      kernel.assemble_elastic_matrix(fe_values, cell->center(), cell->diameter(),
-                                     *layer_models[points.layer(cell->active_cell_index())]);
-      cell->get_dof_indices(dofs);
-      active.distribute_local_to_global(kernel.local_matrix, dofs, elastic_matrix);
-    }
   }
 
   void commit_iterate() override {
