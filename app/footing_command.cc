@@ -53,26 +53,34 @@ nlohmann::json normalised(const core::Case& study_case, double footing_x_min, do
   return values;
 }
 
+// What the FE and the SPH footing report alike: q_u and how it was read,
+// its normalisations, and the footing.
+nlohmann::json reading_json(const core::Case& study_case, const core::BearingCapacityReading& reading,
+                            double footing_x_min, double footing_x_max, double surcharge) {
+  const core::FootingSettings& settings = *study_case.footing;
+  return {{"q_u_kPa", reading.q_u / kilo},
+          {"q_u_settlement", reading.settlement},
+          {"criterion", reading.criterion},
+          {"criterion_requested", settings.criterion},
+          {"criterion_explanation", reading.explanation},
+          {"normalised", normalised(study_case, footing_x_min, footing_x_max, reading.q_u, surcharge)},
+          {"width", settings.width},
+          {"depth", settings.depth},
+          {"interface", settings.rough ? "rough" : "smooth"},
+          {"weightless", settings.weightless},
+          {"surcharge_kPa", surcharge / kilo},
+          {"model_footing", nlohmann::json::array({footing_x_min, footing_x_max})}};
+}
+
 nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResult& result) {
   const core::FootingSettings& settings = *study_case.footing;
   const fem::BearingCapacityReading& reading = result.bearing_capacity;
   nlohmann::json curve = nlohmann::json::array();
   for (const fem::FootingCurvePoint& point : result.curve)
     curve.push_back({{"settlement", point.settlement}, {"pressure_kPa", point.pressure / kilo}});
-  nlohmann::json footing{
+  nlohmann::json footing = reading_json(study_case, reading, result.footing_x_min, result.footing_x_max, result.surcharge);
+  footing.update({
       {"solver", "fem"},
-      {"q_u_kPa", reading.q_u / kilo},
-      {"q_u_settlement", reading.settlement},
-      {"criterion", reading.criterion},
-      {"criterion_requested", settings.criterion},
-      {"criterion_explanation", reading.explanation},
-      {"normalised", normalised(study_case, result.footing_x_min, result.footing_x_max, reading.q_u, result.surcharge)},
-      {"width", settings.width},
-      {"depth", settings.depth},
-      {"interface", settings.rough ? "rough" : "smooth"},
-      {"weightless", settings.weightless},
-      {"surcharge_kPa", result.surcharge / kilo},
-      {"model_footing", nlohmann::json::array({result.footing_x_min, result.footing_x_max})},
       {"half_model", result.half_model},
       {"symmetry",
        result.half_model ? "symmetric half: the footing's centre on the left side of the section (rollers there)"
@@ -96,7 +104,7 @@ nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResu
       {"mpi_ranks", result.n_mpi_ranks},
       {"curve", curve},
       {"warnings", result.warnings},
-      {"elapsed_s", result.elapsed_s}};
+      {"elapsed_s", result.elapsed_s}});
   if (!result.stop_reason.empty()) footing["stop_reason"] = result.stop_reason;
   if (settings.fem.adaptive_refinements > 0) {
     // The refinement over the mechanism: q_u on each mesh (a mesh study).
@@ -219,20 +227,9 @@ nlohmann::json sph_footing_json(const core::Case& study_case, const sph::SphFoot
   for (const sph::SphFootingSample& point : result.curve)
     curve.push_back({{"settlement", point.settlement}, {"pressure_kPa", point.pressure / kilo}});
   const double wall_s = result.loading_elapsed_s + result.penetration_elapsed_s;
-  nlohmann::json footing{
+  nlohmann::json footing = reading_json(study_case, reading, result.footing_x_min, result.footing_x_max, 0.0);
+  footing.update({
       {"solver", "sph"},
-      {"q_u_kPa", reading.q_u / kilo},
-      {"q_u_settlement", reading.settlement},
-      {"criterion", reading.criterion},
-      {"criterion_requested", settings.criterion},
-      {"criterion_explanation", reading.explanation},
-      {"normalised", normalised(study_case, result.footing_x_min, result.footing_x_max, reading.q_u, 0.0)},
-      {"width", settings.width},
-      {"depth", settings.depth},
-      {"interface", settings.rough ? "rough" : "smooth"},
-      {"weightless", settings.weightless},
-      {"surcharge_kPa", 0.0},
-      {"model_footing", nlohmann::json::array({result.footing_x_min, result.footing_x_max})},
       {"footing_bottom", result.footing_bottom},
       {"half_model", result.half_model},
       {"symmetry", result.half_model
@@ -265,7 +262,7 @@ nlohmann::json sph_footing_json(const core::Case& study_case, const sph::SphFoot
       {"particle_steps_per_second", wall_s > 0.0 ? result.particle_steps / wall_s : 0.0},
       {"curve", curve},
       {"warnings", result.warnings},
-      {"elapsed_s", result.elapsed_s}};
+      {"elapsed_s", result.elapsed_s}});
   if (!result.stop_reason.empty()) footing["stop_reason"] = result.stop_reason;
   return footing;
 }
