@@ -25,8 +25,8 @@ struct FemSolverSettings {
   // with more than one rank, else the serial one (UMFPACK); "serial" or
   // "distributed" to choose (distributed on one rank: the same path as on N).
   std::string parallel = "auto";
-  // Refinement over the mechanism: after the analysis, the cells holding
-  // the most plastic strain (adaptive_fraction of them) are split and the
+  // Refinement over the mechanism: after the analysis, the cells with the
+  // most plastic strain in the last increment (adaptive_fraction of them) are split and the
   // analysis repeated, adaptive_refinements times (fem/elastoplastic_solver.h,
   // refine_where_plastic).
   int adaptive_refinements = 0;

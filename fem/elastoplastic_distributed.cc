@@ -176,10 +176,16 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
 
   std::size_t refine_plastic_cells(double fraction) override {
     // The threshold from every rank's cells.
-    const std::vector<double> integrals = plastic_strain_integrals(points);
-    std::vector<double> all;
-    for (const auto& part : dealii::Utilities::MPI::all_gather(communicator, integrals))
-      all.insert(all.end(), part.begin(), part.end());
+    // The mechanism of the last increment; the accumulated plastic strain
+    // where that increment was elastic (as in the serial solver).
+    std::vector<double> integrals, all;
+    for (const bool last_increment : {true, false}) {
+      integrals = plastic_strain_integrals(points, last_increment);
+      all.clear();
+      for (const auto& part : dealii::Utilities::MPI::all_gather(communicator, integrals))
+        all.insert(all.end(), part.begin(), part.end());
+      if (std::any_of(all.begin(), all.end(), [](double value) { return value > 0.0; })) break;
+    }
     std::size_t n_marked = flag_plastic_cells(triangulation, integrals, refinement_threshold(all, fraction));
     n_marked = dealii::Utilities::MPI::sum(n_marked, communicator);
     if (n_marked == 0) return 0;

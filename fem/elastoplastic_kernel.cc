@@ -277,10 +277,10 @@ double refinement_threshold(std::vector<double> indicators, double fraction) {
   return indicators[n_marked - 1];
 }
 
-std::vector<double> plastic_strain_integrals(const QuadraturePointStore& points) {
+std::vector<double> plastic_strain_integrals(const QuadraturePointStore& points, bool last_increment) {
   const std::size_t n_cells = points.points_per_cell() > 0 ? points.n_points() / points.points_per_cell() : 0;
   std::vector<double> integrals(n_cells);
-  for (std::size_t k = 0; k < n_cells; ++k) integrals[k] = points.plastic_strain_integral(k);
+  for (std::size_t k = 0; k < n_cells; ++k) integrals[k] = points.plastic_strain_integral(k, last_increment);
   return integrals;
 }
 
@@ -317,6 +317,7 @@ void QuadraturePointStore::resize(std::size_t n_cells, unsigned n_q) {
   weights_.assign(n, 0.0);
   pore_pressures_.assign(n, 0.0);
   committed_history_.assign(n, {});
+  increment_plastic_strain_.assign(n, 0.0);
   trial_history_.assign(n, {});
   committed_stress_.assign(n, StressTensor());
   trial_stress_.assign(n, StressTensor());
@@ -325,12 +326,16 @@ void QuadraturePointStore::resize(std::size_t n_cells, unsigned n_q) {
 }
 
 void QuadraturePointStore::commit() {
+  for (std::size_t i = 0; i < trial_history_.size(); ++i)
+    increment_plastic_strain_[i] =
+        trial_history_[i].equivalent_plastic_strain - committed_history_[i].equivalent_plastic_strain;
   committed_history_ = trial_history_;
   committed_stress_ = trial_stress_;
   committed_zone_ = trial_zone_;
 }
 
 void QuadraturePointStore::clear() {
+  std::fill(increment_plastic_strain_.begin(), increment_plastic_strain_.end(), 0.0);
   for (auto* history : {&committed_history_, &trial_history_})
     std::fill(history->begin(), history->end(), PlasticHistory{});
   for (auto* stress : {&committed_stress_, &trial_stress_}) std::fill(stress->begin(), stress->end(), StressTensor());
@@ -361,10 +366,11 @@ std::vector<QuadraturePointState> QuadraturePointStore::states(bool last_iterate
   return states;
 }
 
-double QuadraturePointStore::plastic_strain_integral(std::size_t k) const {
+double QuadraturePointStore::plastic_strain_integral(std::size_t k, bool last_increment) const {
   double integral = 0.0;
   for (std::size_t i = k * n_q_; i < (k + 1) * n_q_; ++i)
-    integral += committed_history_[i].equivalent_plastic_strain * weights_[i];
+    integral += (last_increment ? increment_plastic_strain_[i] : committed_history_[i].equivalent_plastic_strain) *
+                weights_[i];
   return integral;
 }
 

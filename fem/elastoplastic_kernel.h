@@ -138,9 +138,10 @@ std::vector<std::unique_ptr<ConstitutiveModel>> build_layer_models(const core::S
 bool in_refinement_zone(const RefinementZone& zone, const dealii::Point<2>& centre);
 
 // Refinement over the mechanism (ElastoplasticSolver::refine_where_plastic):
-// the cells to split are those whose indicator (∫ ε̄^p dΩ of the cell, every
-// cell of every rank in `indicators`) is positive and at least the value
-// returned, the ⌈fraction · n⌉-th largest. The integral, not the mean, ranks
+// the cells to split are those whose indicator (∫ Δε̄^p dΩ of the cell over
+// the last increment, or ∫ ε̄^p dΩ; every cell of every rank in
+// `indicators`) is positive and at least the value returned, the
+// ⌈fraction · n⌉-th largest. The integral, not the mean, ranks
 // the cells: a shear band of width w crossing a cell of size h gives
 // ε̄^p ≈ δ / w over an area ≈ w h, so the large cells the band crosses come
 // first and the band's cells end up of about one size (equidistribution).
@@ -174,9 +175,10 @@ class QuadraturePointStore {
   std::size_t layer(std::size_t k) const { return cell_layer_[k]; }
   // Every point, committed or (last_iterate) trial.
   std::vector<QuadraturePointState> states(bool last_iterate) const;
-  // ∫ ε̄^p dΩ over cell k, committed state (m² per metre): the indicator of
-  // the refinement over the mechanism (refinement_threshold).
-  double plastic_strain_integral(std::size_t k) const;
+  // ∫ ε̄^p dΩ over cell k (m² per metre), of the committed state or of the
+  // last committed increment (Δε̄^p): the indicator of the refinement over
+  // the mechanism (refinement_threshold).
+  double plastic_strain_integral(std::size_t k, bool last_increment) const;
 
  private:
   unsigned n_q_ = 0;
@@ -187,6 +189,7 @@ class QuadraturePointStore {
   std::vector<PlasticHistory> committed_history_, trial_history_;
   std::vector<StressTensor> committed_stress_, trial_stress_;
   std::vector<ReturnZone> committed_zone_, trial_zone_;
+  std::vector<double> increment_plastic_strain_;  // Δε̄^p of the last commit
 };
 
 // The cells of this process in the order of its cell loop (every cell for
@@ -216,8 +219,9 @@ void assemble_elastic_matrix(const dealii::DoFHandler<2>& dof_handler, const dea
   matrix.compress(dealii::VectorOperation::add);
 }
 
-// ∫ ε̄^p dΩ of every cell of this process (QuadraturePointStore order).
-std::vector<double> plastic_strain_integrals(const QuadraturePointStore& points);
+// ∫ ε̄^p dΩ (or, last_increment, ∫ Δε̄^p dΩ of the last committed
+// increment) of every cell of this process (QuadraturePointStore order).
+std::vector<double> plastic_strain_integrals(const QuadraturePointStore& points, bool last_increment);
 
 // Sets the refine flag of this process's cells whose integral (of
 // plastic_strain_integrals) is positive and reaches `threshold`

@@ -262,7 +262,11 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   std::size_t refine_plastic_cells(double fraction) override {
-    const std::vector<double> integrals = plastic_strain_integrals(points);
+    // The mechanism of the last increment; the accumulated plastic strain
+    // where that increment was elastic.
+    std::vector<double> integrals = plastic_strain_integrals(points, true);
+    if (std::none_of(integrals.begin(), integrals.end(), [](double value) { return value > 0.0; }))
+      integrals = plastic_strain_integrals(points, false);
     const std::size_t n_marked = flag_plastic_cells(triangulation, integrals, refinement_threshold(integrals, fraction));
     if (n_marked == 0) return 0;
     // The matrices let go of the old pattern and the factorisations of the

@@ -110,8 +110,10 @@ class ElastoplasticSolver {
   void reset(double strength_factor);
 
   // Refinement over the mechanism (adaptive_refinements in [footing.fem],
-  // [srm.fem]): the `fraction` of the cells with the largest ∫ ε̄^p dΩ in
-  // the committed state (only cells that yielded) are split into four, the
+  // [srm.fem]): the `fraction` of the cells with the largest ∫ Δε̄^p dΩ
+  // over the last committed increment — the collapse mechanism; the
+  // accumulated ε̄^p when that increment was elastic — (only cells that
+  // yielded) are split into four, the
   // DoFs distributed anew, and the solver reset to zero state at the
   // committed F — the analysis is then repeated from the start on the
   // refined mesh. Returns the number of cells split (0: nothing yielded).
