@@ -110,11 +110,17 @@ if(SLOPELAB_MPIEXEC)
   set(fem_mpi_folder ${CMAKE_BINARY_DIR}/test-output/fem_mpi)
   add_test(NAME fem_mpi_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${fem_mpi_folder})
   set_tests_properties(fem_mpi_clean PROPERTIES FIXTURES_SETUP fem_mpi_clean LABELS integration)
-  foreach(analysis srm footing)
+  # footing_adaptive: the footing with one pass of refinement over the
+  # mechanism (the same cells split on 1 and 2 ranks).
+  foreach(analysis srm footing footing_adaptive)
+    set(fem_mpi_command ${analysis})
     if(analysis STREQUAL "srm")
       set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/srm-gl-coarse.toml)
-    else()
+    elseif(analysis STREQUAL "footing")
       set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/footing-undrained-coarse.toml)
+    else()
+      set(fem_mpi_command footing)
+      set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/footing-undrained-adaptive.toml)
     endif()
     foreach(ranks 1 2)
       if(ranks EQUAL 1)
@@ -124,13 +130,13 @@ if(SLOPELAB_MPIEXEC)
       endif()
       add_test(NAME ${fem_mpi_test}
                COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-                       ${SLOPELAB_MPIEXEC} --oversubscribe -np ${ranks} $<TARGET_FILE:slopelab> ${analysis} --solver fem
+                       ${SLOPELAB_MPIEXEC} --oversubscribe -np ${ranks} $<TARGET_FILE:slopelab> ${fem_mpi_command} --solver fem
                        ${fem_mpi_case} -q -o ${fem_mpi_folder}/${analysis}_${ranks})
       set_tests_properties(${fem_mpi_test} PROPERTIES FIXTURES_SETUP fem_${analysis}_mpi_cli
                            FIXTURES_REQUIRED fem_mpi_clean LABELS integration PROCESSORS ${ranks} TIMEOUT 180)
     endforeach()
     add_test(NAME fem_${analysis}_mpi_cli_compare
-             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/check_fem_mpi_run.py ${analysis}
+             COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/check_fem_mpi_run.py ${fem_mpi_command}
                      ${fem_mpi_folder}/${analysis}_1 ${fem_mpi_folder}/${analysis}_2)
     set_tests_properties(fem_${analysis}_mpi_cli_compare PROPERTIES FIXTURES_REQUIRED fem_${analysis}_mpi_cli
                          LABELS integration)

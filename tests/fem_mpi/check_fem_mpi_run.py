@@ -10,6 +10,9 @@ with the same load path, so they must agree to round-off:
   footing: the same mesh, every point of footing_curve.csv (settlement and
            pressure) and q_u equal to 1e-6 relative.
 
+With refinement over the mechanism (mesh_passes in the summary) every pass
+must have the same cells and DoFs.
+
 The summaries must say 1 and 2 MPI ranks, and each run must have written
 its result files once (rank 0), VTU included.
 
@@ -44,6 +47,14 @@ def main():
     for key in ("n_cells", "n_dofs"):
         if one[key] != two[key]:
             sys.exit(f"{key}: 1 rank {one[key]} vs 2 ranks {two[key]} (not the same mesh)")
+    # Refinement over the mechanism: the same cells split pass by pass.
+    passes_one, passes_two = one.get("mesh_passes", []), two.get("mesh_passes", [])
+    if len(passes_one) != len(passes_two):
+        sys.exit(f"{len(passes_one)} mesh passes on 1 rank vs {len(passes_two)} on 2 ranks")
+    for k, (x, y) in enumerate(zip(passes_one, passes_two)):
+        for key in ("n_cells", "n_dofs", "cells_split"):
+            if x[key] != y[key]:
+                sys.exit(f"mesh pass {k}: {key} {x[key]} (1 rank) vs {y[key]} (2 ranks)")
     if kind == "srm":
         solvers = one["linear_solver"]["method"], two["linear_solver"]["method"]
         a, b = rows(one_folder / "srm_trials.csv"), rows(two_folder / "srm_trials.csv")
