@@ -15,6 +15,11 @@
 // the tolerance; the FOS is its midpoint. Each trial is logged (F, verdict,
 // iterations, displacement), and the collapse is cross-checked by the jump
 // of the crest displacement between the highest and the lowest stable trial.
+// With srm.fem.adaptive_refinements = n the search is repeated n times, each
+// on the mesh refined over the slip band of the previous highest stable
+// factor (ElastoplasticSolver::refine_where_plastic), from the bracket
+// [stable / 1.05, failing] of the previous pass; the result is the last
+// pass's, every pass is in mesh_passes.
 #include <filesystem>
 #include <optional>
 #include <string>

@@ -9,6 +9,11 @@
 // (fem/elastoplastic_solver.h, FootingBoundary). q_u is read from the
 // load–settlement curve by a stated criterion (read_bearing_capacity).
 //
+// With footing.fem.adaptive_refinements = n the curve is computed n + 1
+// times, each time on the mesh refined over the collapse mechanism of the
+// previous one (ElastoplasticSolver::refine_where_plastic); the result is
+// the last, every pass's q_u is in mesh_passes.
+//
 // Without footing.centre_x the section is the symmetric half: the footing's
 // centre lies on the left side of the section, whose rollers (u_x = 0) are
 // the symmetry condition of a vertical load on a symmetric section, and the

@@ -73,3 +73,33 @@ TEST(SrmStrengthReduction, GriffithsLaneExample1OnACoarseMesh) {
   EXPECT_GE(result.slip_line.back().x, 25.0);
   std::cout << result.trials.size() << " trials in " << result.elapsed_s << " s\n";
 }
+
+// One pass of refinement over the mechanism (srm.fem.adaptive_refinements):
+// the search is repeated on a mesh refined along the slip band of the
+// highest stable factor. Each pass's FOS lies in Griffiths & Lane's bracket
+// (converges at 1.35, fails at 1.40) widened by the coarse mesh's 3 %, the
+// refined one no higher than the coarse one by more than the bracket width
+// (a finer mesh finds a weaker mechanism; measured 1.406 then 1.383), and
+// the result is the last pass.
+TEST(SrmStrengthReduction, RefinementOverTheMechanismRepeatsTheSearchOnAFinerMesh) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case = coarse_griffiths_lane();
+  study_case.srm->fem.adaptive_refinements = 1;
+  const core::Dry dry;
+  const fem::SrmResult result = fem::run_strength_reduction(study_case, dry, {});
+  ASSERT_EQ(result.mesh_passes.size(), 2u);
+  const fem::SrmMeshPass& coarse = result.mesh_passes[0];
+  const fem::SrmMeshPass& refined = result.mesh_passes[1];
+  std::cout << "FOS " << coarse.fos << " (" << coarse.n_dofs << " DOFs), " << refined.fos << " (" << refined.n_dofs
+            << " DOFs)\n";
+  EXPECT_EQ(coarse.cells_split, 0u);
+  EXPECT_GE(static_cast<double>(refined.cells_split), std::ceil(0.25 * static_cast<double>(coarse.n_cells)));
+  EXPECT_EQ(refined.n_cells, coarse.n_cells + 3 * refined.cells_split);
+  for (const fem::SrmMeshPass& pass : result.mesh_passes) {
+    EXPECT_GE(pass.fos, 0.97 * 1.35);
+    EXPECT_LE(pass.fos, 1.03 * 1.40);
+  }
+  EXPECT_LE(refined.fos, coarse.fos + 0.04);
+  EXPECT_DOUBLE_EQ(result.fos, refined.fos);
+  EXPECT_EQ(result.n_cells, refined.n_cells);
+}
