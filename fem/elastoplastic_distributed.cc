@@ -88,11 +88,11 @@ class ReusableAmesos {
     return solver_->NumericFactorization() == 0;
   }
 
-  // x = A⁻¹ rhs with the last factorisation; false when the solve fails or
-  // gives no finite x.
   // Drops the solver (its symbolic analysis belongs to the old pattern).
   void forget() { solver_.reset(); }
 
+  // x = A⁻¹ rhs with the last factorisation; false when the solve fails or
+  // gives no finite x.
   bool solve(Vector& rhs, Vector& x) {
     problem_.SetLHS(&x.trilinos_vector());
     problem_.SetRHS(&rhs.trilinos_vector());
@@ -175,9 +175,9 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   std::size_t refine_plastic_cells(double fraction) override {
-    // The threshold from every rank's cells.
-    // The mechanism of the last increment; the accumulated plastic strain
-    // where that increment was elastic (as in the serial solver).
+    // The mechanism of the last increment, or the accumulated plastic
+    // strain where that increment was elastic (as in the serial solver);
+    // one threshold from every rank's cells.
     std::vector<double> integrals, all;
     for (const bool last_increment : {true, false}) {
       integrals = plastic_strain_integrals(points, last_increment);
