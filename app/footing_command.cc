@@ -93,6 +93,8 @@ nlohmann::json footing_json(const core::Case& study_case, const fem::FootingResu
       {"reached_final_settlement", result.reached_final_settlement},
       {"model", settings.fem.model},
       {"degree", settings.fem.degree},
+      {"element", settings.fem.element},
+      {"integration", settings.fem.integration},
       {"mesh_size", settings.fem.mesh_size},
       {"refinement_levels", settings.refinement_levels},
       {"n_cells", result.n_cells},

@@ -76,6 +76,8 @@ nlohmann::json srm_json(const core::Case& study_case, const fem::SrmResult& resu
           {"crest", point_json(result.crest)},
           {"model", settings.fem.model},
           {"degree", settings.fem.degree},
+          {"element", settings.fem.element},
+          {"integration", settings.fem.integration},
           {"mesh_size", settings.fem.mesh_size},
           {"n_cells", result.n_cells},
           {"n_dofs", result.n_dofs},

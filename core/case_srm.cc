@@ -31,6 +31,8 @@ std::vector<KeySpec> fem_solver_keys(const std::string& table, const std::string
               {"newton", "elastic-stiffness", "newton-then-elastic"}),
       choices(fallback_text(key(table + ".integration", K::string, "Gauss quadrature of the cells: full ((p+1) x (p+1) points), reduced (p x p, as Griffiths & Lane 1999 with 8-node quadrilaterals: fewer incompressibility constraints, but spurious zero-energy modes), or bbar (full, with the volumetric strain projected onto polynomials of degree p - 1 per cell, B-bar: no volumetric locking under isochoric plastic flow (psi = 0) and no spurious modes; under dilatant flow the flow rule ties the volume change to the shear at every point and the cell still locks)."), "\"full\""),
               {"full", "reduced", "bbar"}),
+      choices(fallback_text(key(table + ".element", K::string, "Shape functions of degree 2: lagrange (the 9-node quadrilateral, FE_Q(2)) or serendipity (the 8-node quadrilateral of Griffiths & Lane 1999: FE_Q(2) with the centre node tied to the edge and corner nodes). With integration = reduced (2 x 2 points) the 8-node cell's one spurious mode does not propagate from cell to cell, unlike the 9-node cell's, and its 4 plastic constraints on about 6 free DoFs per cell do not lock under dilatant flow (psi > 0), which B-bar does not relax (docs/fem-srm.md). serendipity needs degree = 2."), "\"lagrange\""),
+              {"lagrange", "serendipity"}),
       choices(fallback_text(key(table + ".parallel", K::string, "Which FE solver runs: auto (the distributed one under mpirun -np N with N > 1, else the serial one), serial (one process: the whole mesh, UMFPACK; under mpirun every rank would repeat the run, so auto is the choice there), or distributed (p4est mesh, Trilinos matrix and vectors, MUMPS direct solver; also on one rank, the same computation as on N ranks up to round-off)."), "\"auto\""),
               {"auto", "serial", "distributed"}),
       fallback(range(key(table + ".adaptive_refinements", K::integer, "Passes of refinement over the mechanism (as OptumG2's adaptive meshing): after the " + analysis + " has run, the cells with the most plastic strain in the last increment (the collapse mechanism: integral over the cell of the increment of equivalent plastic strain, or of the accumulated one when the last increment was elastic; only cells that yielded) are split into four and the whole " + analysis + " is repeated from zero stress on the refined mesh. The result is the last pass; every pass is reported (cells, DOFs, result): a mesh study along the shear bands."), 0.0, true, 6.0, true), defaults.adaptive_refinements),
@@ -51,6 +53,10 @@ FemSolverSettings read_fem_solver(const TableReader& parent) {
   settings.max_iterations = static_cast<int>(table->integer("max_iterations").value_or(settings.max_iterations));
   settings.iteration = table->string("iteration").value_or(settings.iteration);
   settings.integration = table->string("integration").value_or(settings.integration);
+  settings.element = table->string("element").value_or(settings.element);
+  if (settings.element == "serendipity" && settings.degree != 2)
+    table->error("element", "serendipity is the 8-node quadrilateral and needs degree = 2 (degree is " +
+                                std::to_string(settings.degree) + ")");
   settings.parallel = table->string("parallel").value_or(settings.parallel);
   settings.adaptive_refinements =
       static_cast<int>(table->integer("adaptive_refinements").value_or(settings.adaptive_refinements));

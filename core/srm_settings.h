@@ -21,6 +21,9 @@ struct FemSolverSettings {
   // "newton", "elastic-stiffness" or "newton-then-elastic" (fem/elastoplastic_path.cc)
   std::string iteration = "newton";
   std::string integration = "full";      // Gauss (p+1)^2, or "reduced": p^2
+  // "lagrange" (FE_Q(p)) or "serendipity" (p = 2: the 8-node quadrilateral,
+  // FE_Q(2) with the centre node tied to the others; fem/serendipity_constraints.h)
+  std::string element = "lagrange";
   // "auto": the distributed solver (p4est, Trilinos, MUMPS) under mpirun
   // with more than one rank, else the serial one (UMFPACK); "serial" or
   // "distributed" to choose (distributed on one rank: the same path as on N).

@@ -34,6 +34,7 @@ target_sources(slopelab_fem PRIVATE
   elastoplastic_path.cc
   elastoplastic_solver.cc
   elastoplastic_distributed.cc
+  serendipity_constraints.cc
   slip_line.cc
   strength_reduction.cc
   elastoplastic_session.cc

@@ -57,6 +57,7 @@
 #include "fem/elastoplastic_impl.h"
 #include "fem/elastoplastic_kernel.h"
 #include "fem/section_mesh.h"
+#include "fem/serendipity_constraints.h"
 
 namespace slopelab::fem {
 
@@ -208,6 +209,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
       target->clear();
       target->reinit(relevant);
       dealii::DoFTools::make_hanging_node_constraints(dof_handler, *target);
+      if (setup.settings.element == "serendipity") add_serendipity_constraints(dof_handler, *target);
       dealii::VectorTools::interpolate_boundary_values(dof_handler, boundary_ids::base,
                                                        dealii::Functions::ZeroFunction<2>(2), *target);
       for (auto side : {boundary_ids::left, boundary_ids::right})
@@ -371,16 +373,28 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     for (const auto dof : footing_x_dofs)
       if (owned.is_element(dof)) solution[dof] = static_cast<double>(footing_reference[dof]);
     solution.compress(dealii::VectorOperation::insert);
+    // As in the serial solver: the 8-node cells' centres follow the footing.
+    constraints.distribute(solution);
   }
 
   // The predictor step of the serial solver (footing_predictor there).
   bool footing_predictor(const LoadState& target) override {
-    predictor_constraints.clear();
-    predictor_constraints.copy_from(footing_constraints);
+    // The footing DoFs with the increment as inhomogeneities, closed with
+    // the other constraints, so that the DoFs tied to footing DoFs (hanging
+    // nodes on an edge that ends under the footing, 8-node centres) take
+    // their share of it; footing_constraints, closed with the footing DoFs
+    // fixed, has dropped them from those lines.
     const double increment = target.settlement - committed_load.settlement;
-    for (const auto dof : footing_y_dofs)
-      if (predictor_constraints.is_constrained(dof) && predictor_constraints.get_constraint_entries(dof)->empty())
-        predictor_constraints.set_inhomogeneity(dof, -increment);
+    predictor_constraints.clear();
+    predictor_constraints.reinit(relevant);
+    for (const auto& [list, value] : {std::pair{&footing_y_dofs, -increment}, std::pair{&footing_x_dofs, 0.0}})
+      for (const auto dof : *list)
+        if (!constraints.is_constrained(dof) && predictor_constraints.can_store_line(dof)) {
+          predictor_constraints.add_line(dof);
+          predictor_constraints.set_inhomogeneity(dof, value);
+        }
+    predictor_constraints.merge(constraints);
+    predictor_constraints.close();
     using_predictor = true;
     assemble(solution, target.gravity, true);
     using_predictor = false;

@@ -111,16 +111,20 @@ if(SLOPELAB_MPIEXEC)
   add_test(NAME fem_mpi_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${fem_mpi_folder})
   set_tests_properties(fem_mpi_clean PROPERTIES FIXTURES_SETUP fem_mpi_clean LABELS integration)
   # footing_adaptive: the footing with one pass of refinement over the
-  # mechanism (the same cells split on 1 and 2 ranks).
-  foreach(analysis srm footing footing_adaptive)
+  # mechanism (the same cells split on 1 and 2 ranks); footing_serendipity:
+  # the same with the 8-node cells and 2 x 2 points.
+  foreach(analysis srm footing footing_adaptive footing_serendipity)
     set(fem_mpi_command ${analysis})
     if(analysis STREQUAL "srm")
       set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/srm-gl-coarse.toml)
     elseif(analysis STREQUAL "footing")
       set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/footing-undrained-coarse.toml)
-    else()
+    elseif(analysis STREQUAL "footing_adaptive")
       set(fem_mpi_command footing)
       set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/footing-undrained-adaptive.toml)
+    else()
+      set(fem_mpi_command footing)
+      set(fem_mpi_case ${CMAKE_CURRENT_SOURCE_DIR}/fem_mpi/footing-undrained-serendipity.toml)
     endif()
     foreach(ranks 1 2)
       if(ranks EQUAL 1)

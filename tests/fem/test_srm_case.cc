@@ -76,6 +76,24 @@ TEST(SrmCase, DegreeOutOfRange) {
   expect_error("[srm]\n[srm.fem]\ndegree = 4\n", 17, "srm.fem.degree", "3");
 }
 
+TEST(SrmCase, SerendipityNeedsQuadraticElements) {
+  expect_error("[srm]\n[srm.fem]\ndegree = 3\nelement = \"serendipity\"\n", 18, "srm.fem.element", "degree = 2");
+  expect_error("[footing]\nwidth = 2.0\nsettlement = 0.4\n[footing.fem]\nelement = \"8-node\"\n", 19,
+               "footing.fem.element", "serendipity");
+}
+
+TEST(SrmCase, ElementIsRead) {
+  const auto study_case =
+      read_case_text(std::string(base_case) + "[footing]\nwidth = 2.0\nsettlement = 0.4\n[footing.fem]\n"
+                                              "element = \"serendipity\"\nintegration = \"reduced\"\n",
+                     "case.toml");
+  ASSERT_TRUE(study_case.footing);
+  EXPECT_EQ(study_case.footing->fem.element, "serendipity");
+  EXPECT_EQ(study_case.footing->fem.integration, "reduced");
+  const auto defaults = read_case_text(std::string(base_case) + "[srm]\n", "case.toml");
+  EXPECT_EQ(defaults.srm->fem.element, "lagrange");
+}
+
 TEST(SrmCase, UnknownModel) {
   expect_error("[srm]\n[srm.fem]\nmodel = \"cam-clay\"\n", 17, "srm.fem.model", "mohr-coulomb");
 }

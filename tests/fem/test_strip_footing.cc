@@ -122,6 +122,25 @@ TEST(StripFooting, CubicElementsOnTheCoarseUndrainedFootingNearPrandtl) {
             << ", " << result.newton_iterations << " Newton iterations\n";
 }
 
+// The 8-node serendipity cell with 2 × 2 points (Griffiths & Lane 1999's
+// element; fem/serendipity_constraints.h) on the same coarse mesh: its one
+// spurious mode per cell does not propagate, so Newton converges along the
+// whole curve, and it does not lock under the isochoric flow either.
+TEST(StripFooting, EightNodeReducedElementsOnTheCoarseUndrainedFootingNearPrandtl) {
+  const fem::ElastoplasticSession session;
+  core::Case study_case = coarse_undrained_footing();
+  study_case.footing->fem.element = "serendipity";
+  study_case.footing->fem.integration = "reduced";
+  const core::Dry dry;
+  const fem::FootingResult result = fem::run_strip_footing(study_case, dry, {});
+  const double cohesion = 100e3;
+  EXPECT_TRUE(result.reached_final_settlement) << result.stop_reason;
+  EXPECT_EQ(result.bearing_capacity.criterion, "plateau") << result.bearing_capacity.explanation;
+  EXPECT_NEAR(result.bearing_capacity.q_u / cohesion, 2.0 + pi, 0.03 * (2.0 + pi));
+  std::cout << "8-node, 2 x 2: " << result.n_dofs << " DOFs, q_u / c_u " << result.bearing_capacity.q_u / cohesion
+            << ", " << result.newton_iterations << " Newton iterations\n";
+}
+
 // The same discrete problem by elastic-stiffness iterations (the elastic
 // matrix factorised once, Anderson-accelerated; fem/elastoplastic_path.cc):
 // the same q_u as Newton to the convergence tolerance, and so the same
