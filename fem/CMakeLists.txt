@@ -35,6 +35,7 @@ target_sources(slopelab_fem PRIVATE
   elastoplastic_solver.cc
   elastoplastic_distributed.cc
   serendipity_constraints.cc
+  footing_constraints.cc
   slip_line.cc
   strength_reduction.cc
   elastoplastic_session.cc

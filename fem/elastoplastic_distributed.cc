@@ -56,6 +56,7 @@
 #include "fem/anderson_mixing.h"
 #include "fem/elastoplastic_impl.h"
 #include "fem/elastoplastic_kernel.h"
+#include "fem/footing_constraints.h"
 #include "fem/section_mesh.h"
 #include "fem/serendipity_constraints.h"
 
@@ -379,22 +380,12 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
 
   // The predictor step of the serial solver (footing_predictor there).
   bool footing_predictor(const LoadState& target) override {
-    // The footing DoFs with the increment as inhomogeneities, closed with
-    // the other constraints, so that the DoFs tied to footing DoFs (hanging
-    // nodes on an edge that ends under the footing, 8-node centres) take
-    // their share of it; footing_constraints, closed with the footing DoFs
-    // fixed, has dropped them from those lines.
+    // With the increment, and the DoFs tied to footing DoFs following it
+    // (fem/footing_constraints.h).
     const double increment = target.settlement - committed_load.settlement;
     predictor_constraints.clear();
     predictor_constraints.reinit(relevant);
-    for (const auto& [list, value] : {std::pair{&footing_y_dofs, -increment}, std::pair{&footing_x_dofs, 0.0}})
-      for (const auto dof : *list)
-        if (!constraints.is_constrained(dof) && predictor_constraints.can_store_line(dof)) {
-          predictor_constraints.add_line(dof);
-          predictor_constraints.set_inhomogeneity(dof, value);
-        }
-    predictor_constraints.merge(constraints);
-    predictor_constraints.close();
+    close_footing_increment(constraints, footing_y_dofs, footing_x_dofs, increment, predictor_constraints);
     using_predictor = true;
     assemble(solution, target.gravity, true);
     using_predictor = false;
