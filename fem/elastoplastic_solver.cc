@@ -434,9 +434,10 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   void set_footing_displacement(double settlement) override {
     for (const auto dof : footing_y_dofs) solution(dof) = footing_reference(dof) - settlement;
     for (const auto dof : footing_x_dofs) solution(dof) = footing_reference(dof);
-    // The DoFs constrained in terms of footing DoFs follow them: the 8-node
-    // cells' centres (footing_constraints, closed with the footing DoFs
-    // fixed, no longer refer to them). Hanging DoFs are footing DoFs too.
+    // The DoFs constrained in terms of footing DoFs follow them: hanging
+    // nodes next to the footing and the 8-node cells' centres
+    // (footing_constraints, closed with the footing DoFs fixed, no longer
+    // refer to them).
     constraints.distribute(solution);
   }
 

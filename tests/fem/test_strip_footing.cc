@@ -106,6 +106,21 @@ TEST(StripFooting, UndrainedRoughFootingOnACoarseMeshNearPrandtl) {
       << result.bearing_capacity.criterion << ": " << result.bearing_capacity.explanation;
 }
 
+namespace {
+
+// The coarse undrained footing of the element variants: the whole curve,
+// read on its plateau, within 3 % of 2 + π (c_u = 100 kPa).
+void expect_plateau_within_3_percent_of_prandtl(const fem::FootingResult& result, const char* element) {
+  const double cohesion = 100e3;
+  EXPECT_TRUE(result.reached_final_settlement) << result.stop_reason;
+  EXPECT_EQ(result.bearing_capacity.criterion, "plateau") << result.bearing_capacity.explanation;
+  EXPECT_NEAR(result.bearing_capacity.q_u / cohesion, 2.0 + pi, 0.03 * (2.0 + pi));
+  std::cout << element << ": " << result.n_dofs << " DOFs, q_u / c_u " << result.bearing_capacity.q_u / cohesion
+            << ", " << result.newton_iterations << " Newton iterations\n";
+}
+
+}  // namespace
+
 // Cubic elements (FE_Q(3), B-bar onto P2 per cell) on the same coarse
 // mesh: the same problem with 2.2 times the DOFs, closer to 2 + π.
 TEST(StripFooting, CubicElementsOnTheCoarseUndrainedFootingNearPrandtl) {
@@ -113,13 +128,7 @@ TEST(StripFooting, CubicElementsOnTheCoarseUndrainedFootingNearPrandtl) {
   core::Case study_case = coarse_undrained_footing();
   study_case.footing->fem.degree = 3;
   const core::Dry dry;
-  const fem::FootingResult result = fem::run_strip_footing(study_case, dry, {});
-  const double cohesion = 100e3;
-  EXPECT_TRUE(result.reached_final_settlement) << result.stop_reason;
-  EXPECT_EQ(result.bearing_capacity.criterion, "plateau") << result.bearing_capacity.explanation;
-  EXPECT_NEAR(result.bearing_capacity.q_u / cohesion, 2.0 + pi, 0.03 * (2.0 + pi));
-  std::cout << "FE_Q(3): " << result.n_dofs << " DOFs, q_u / c_u " << result.bearing_capacity.q_u / cohesion
-            << ", " << result.newton_iterations << " Newton iterations\n";
+  expect_plateau_within_3_percent_of_prandtl(fem::run_strip_footing(study_case, dry, {}), "FE_Q(3)");
 }
 
 // The 8-node serendipity cell with 2 × 2 points (Griffiths & Lane 1999's
@@ -132,13 +141,7 @@ TEST(StripFooting, EightNodeReducedElementsOnTheCoarseUndrainedFootingNearPrandt
   study_case.footing->fem.element = "serendipity";
   study_case.footing->fem.integration = "reduced";
   const core::Dry dry;
-  const fem::FootingResult result = fem::run_strip_footing(study_case, dry, {});
-  const double cohesion = 100e3;
-  EXPECT_TRUE(result.reached_final_settlement) << result.stop_reason;
-  EXPECT_EQ(result.bearing_capacity.criterion, "plateau") << result.bearing_capacity.explanation;
-  EXPECT_NEAR(result.bearing_capacity.q_u / cohesion, 2.0 + pi, 0.03 * (2.0 + pi));
-  std::cout << "8-node, 2 x 2: " << result.n_dofs << " DOFs, q_u / c_u " << result.bearing_capacity.q_u / cohesion
-            << ", " << result.newton_iterations << " Newton iterations\n";
+  expect_plateau_within_3_percent_of_prandtl(fem::run_strip_footing(study_case, dry, {}), "8-node, 2 x 2");
 }
 
 // The same discrete problem by elastic-stiffness iterations (the elastic
