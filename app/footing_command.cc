@@ -27,9 +27,9 @@ namespace {
 
 constexpr double kilo = 1e3;
 
-std::string curve_csv(const fem::FootingResult& result, double width) {
+std::string curve_csv(const std::vector<fem::FootingCurvePoint>& curve, double width) {
   core::CsvTable table({"settlement_m", "settlement_over_width", "pressure_kPa", "newton_iterations", "cutbacks"});
-  for (const fem::FootingCurvePoint& point : result.curve)
+  for (const fem::FootingCurvePoint& point : curve)
     table.add_row(std::vector<double>{point.settlement, point.settlement / width, point.pressure / kilo,
                                       static_cast<double>(point.iterations), static_cast<double>(point.cutbacks)});
   return table.str();
@@ -184,12 +184,18 @@ nlohmann::json run_fem_footing(const core::Case& study_case, const fs::path& fol
   // and the figure (the VTU file is written by all ranks together).
   const bool output_rank = fem::is_output_rank();
   footing_options.progress = progress && output_rank;
+  // The curve so far, after every step: a killed run leaves it readable.
+  const double width = study_case.footing->width;
+  if (output_rank)
+    footing_options.curve_changed = [&folder, width](const std::vector<fem::FootingCurvePoint>& curve) {
+      core::write_file_atomically(folder / "footing_curve.csv", curve_csv(curve, width));
+    };
   const fem::FootingResult result = fem::run_strip_footing(study_case, *water, footing_options);
   nlohmann::json summary = core::summary_header("footing", study_case.path, study_case.title, study_case.input_json);
   summary["footing"] = footing_json(study_case, result);
   summary["section"] = section_json(study_case);
   if (!output_rank) return summary;
-  core::write_file_atomically(folder / "footing_curve.csv", curve_csv(result, study_case.footing->width));
+  core::write_file_atomically(folder / "footing_curve.csv", curve_csv(result.curve, width));
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   if (figure) draw_figure("plot_footing.py", folder, !progress);
   return summary;
@@ -197,10 +203,10 @@ nlohmann::json run_fem_footing(const core::Case& study_case, const fs::path& fol
 
 namespace {
 
-std::string sph_curve_csv(const sph::SphFootingResult& result, double width) {
+std::string sph_curve_csv(const std::vector<sph::SphFootingSample>& curve, double width) {
   core::CsvTable table({"settlement_m", "settlement_over_width", "pressure_kPa", "shear_force_kN_per_m", "time_s",
                         "kinetic_energy_J_per_m"});
-  for (const sph::SphFootingSample& point : result.curve)
+  for (const sph::SphFootingSample& point : curve)
     table.add_row(std::vector<double>{point.settlement, point.settlement / width, point.pressure / kilo,
                                       point.shear_force / kilo, point.time, point.kinetic_energy});
   return table.str();
@@ -261,6 +267,11 @@ nlohmann::json run_sph_footing(const core::Case& study_case, const fs::path& fol
   if (dynamic_cast<const core::Dry*>(water.get())) water = nullptr;
   sph::SphFootingOptions footing_options;
   footing_options.snapshot_folder = folder;
+  // The curve so far, after every point: a killed run leaves it readable.
+  const double width = study_case.footing->width;
+  footing_options.curve_changed = [&folder, width](const std::vector<sph::SphFootingSample>& curve) {
+    core::write_file_atomically(folder / "footing_curve.csv", sph_curve_csv(curve, width));
+  };
   // Progress on a terminal only (settlement, pressure, steps/s, ETA).
   const bool show_progress = progress && isatty(fileno(stderr));
   if (show_progress)
@@ -282,7 +293,7 @@ nlohmann::json run_sph_footing(const core::Case& study_case, const fs::path& fol
   nlohmann::json summary = core::summary_header("footing", study_case.path, study_case.title, study_case.input_json);
   summary["footing"] = sph_footing_json(study_case, result);
   summary["section"] = section_json(study_case);
-  core::write_file_atomically(folder / "footing_curve.csv", sph_curve_csv(result, study_case.footing->width));
+  core::write_file_atomically(folder / "footing_curve.csv", sph_curve_csv(result.curve, width));
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   if (figure) draw_figure("plot_footing.py", folder, !progress);
   return summary;

@@ -29,8 +29,7 @@ namespace {
 nlohmann::json point_json(const core::Point& point) { return nlohmann::json::array({point.x, point.y}); }
 
 // F – displacement curve: one row per trial, sorted by F.
-std::string trials_csv(const fem::SrmResult& result) {
-  std::vector<fem::SrmTrial> trials = result.trials;
+std::string trials_csv(std::vector<fem::SrmTrial> trials) {
   std::sort(trials.begin(), trials.end(), [](const auto& a, const auto& b) { return a.factor < b.factor; });
   core::CsvTable table({"strength_factor", "stable", "gravity_reached", "increments", "cutbacks",
                         "newton_iterations", "max_displacement_m", "crest_displacement_m", "elapsed_s"});
@@ -142,8 +141,7 @@ nlohmann::json compare_with_lem(const core::Case& study_case, const core::PorePr
 
 // ---- SPH (sph/strength_reduction.h) ----
 
-std::string sph_trials_csv(const sph::SrmResult& result) {
-  std::vector<sph::SrmTrial> trials = result.trials;
+std::string sph_trials_csv(std::vector<sph::SrmTrial> trials) {
   std::sort(trials.begin(), trials.end(), [](const auto& a, const auto& b) { return a.factor < b.factor; });
   core::CsvTable table({"strength_factor", "converged", "decision_time_s", "final_max_displacement_m",
                         "final_monitored_displacement_m", "steps", "elapsed_s"});
@@ -336,6 +334,11 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const fs::path& folder,
   // written by all ranks together).
   const bool output_rank = fem::is_output_rank();
   srm_options.progress = progress && output_rank;
+  // The trials so far, after every trial: a killed search leaves them readable.
+  if (output_rank)
+    srm_options.trials_changed = [&folder](const std::vector<fem::SrmTrial>& trials) {
+      core::write_file_atomically(folder / "srm_trials.csv", trials_csv(trials));
+    };
   const fem::SrmResult result = fem::run_strength_reduction(study_case, *water, srm_options);
   nlohmann::json summary = core::summary_header("srm", study_case.path, study_case.title, study_case.input_json);
   summary["srm"] = srm_json(study_case, result);
@@ -348,7 +351,7 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const fs::path& folder,
   core::CsvTable slip({"x", "y"});
   for (const core::Point& point : result.slip_line) slip.add_row(std::vector<double>{point.x, point.y});
   if (!output_rank) return summary;
-  core::write_file_atomically(folder / "srm_trials.csv", trials_csv(result));
+  core::write_file_atomically(folder / "srm_trials.csv", trials_csv(result.trials));
   core::write_file_atomically(folder / "slip_line.csv", slip.str());
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   return summary;
@@ -365,6 +368,11 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const fs::path& folder,
   const bool output_rank = sph::world_ranks().rank == 0;
   if (progress && output_rank)
     srm_options.progress = [](const std::string& line) { std::cout << "  " << line << std::endl; };
+  // The trials so far, after every round: a killed search leaves them readable.
+  if (output_rank)
+    srm_options.trials_changed = [&folder](const std::vector<sph::SrmTrial>& trials) {
+      core::write_file_atomically(folder / "trials.csv", sph_trials_csv(trials));
+    };
   const bool dry = study_case.water.source == core::WaterSettings::Source::dry;
   const sph::SrmResult result = sph::run_strength_reduction(study_case, dry ? nullptr : water, srm_options);
   nlohmann::json summary = core::summary_header("srm", study_case.path, study_case.title, study_case.input_json);
@@ -385,7 +393,7 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const fs::path& folder,
          << result.trials[k].factor << ".csv";
     core::write_file_atomically(folder / "histories" / name.str(), sph_trial_history_csv(result.trials[k]));
   }
-  core::write_file_atomically(folder / "trials.csv", sph_trials_csv(result));
+  core::write_file_atomically(folder / "trials.csv", sph_trials_csv(result.trials));
   core::write_file_atomically(folder / "displacement_histories.csv", sph_histories_csv(result));
   core::write_file_atomically(folder / "slip_line.csv", slip.str());
   core::write_file_atomically(folder / "failure_particles.csv", sph_failure_particles_csv(result));

@@ -192,6 +192,7 @@ void search_factor_of_safety(const core::Case& study_case, TrialRunner& runner, 
       if (options.vtu_folder) runner.solver().write_vtu(*options.vtu_folder / "srm_failure.vtu", true);
     }
     result.trials.push_back(trial);
+    if (options.trials_changed) options.trials_changed(result.trials);
     return trial.stable;
   };
   const auto check_budget = [&] {

@@ -21,6 +21,7 @@
 // [stable / 1.05, failing] of the previous pass; the result is the last
 // pass's, every pass is in mesh_passes.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ struct SrmOptions {
   std::optional<std::filesystem::path> vtu_folder;  // srm_stable.vtu, srm_failure.vtu
   bool progress = false;                            // one line per trial on stdout
   double time = 0.0;                                // s, pore pressures at
+  // Called with every trial so far after each trial, so that the caller
+  // can write them out and a killed search leaves the trials it had run.
+  // With adaptive_refinements the trials start again with each pass.
+  std::function<void(const std::vector<SrmTrial>&)> trials_changed;
 };
 
 // Raised when no bracket is found within max_trials (exit status 1).

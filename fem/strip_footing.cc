@@ -60,6 +60,7 @@ void push_footing(ElastoplasticSolver& solver, const core::FootingSettings& sett
   // Settlement steps; the model's footing carries model_width of B.
   const double model_width = result.footing_x_max - result.footing_x_min;
   result.curve.push_back({0.0, result.surcharge, gravity.n_iterations, gravity.n_cutbacks});
+  if (options.curve_changed) options.curve_changed(result.curve);
   for (int step = 1; step <= settings.steps; ++step) {
     const double settlement = settings.settlement * step / settings.steps;
     const LoadPathResult path = solver.advance({1.0, settlement}, 1);
@@ -71,6 +72,7 @@ void push_footing(ElastoplasticSolver& solver, const core::FootingSettings& sett
     }
     const double pressure = result.surcharge + solver.footing_force() / model_width;
     result.curve.push_back({settlement, pressure, path.n_iterations, path.n_cutbacks});
+    if (options.curve_changed) options.curve_changed(result.curve);
     if (options.progress)
       std::cout << "  s = " << std::fixed << std::setprecision(4) << settlement << " m  q = " << std::setprecision(2)
                 << pressure / 1e3 << " kPa  " << path.n_iterations << " iterations, " << path.n_cutbacks

@@ -19,6 +19,7 @@
 // the symmetry condition of a vertical load on a symmetric section, and the
 // model carries B/2 of the footing.
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -78,6 +79,11 @@ struct FootingResult {
 struct FootingOptions {
   std::optional<std::filesystem::path> vtu_path;  // the final state (footing_final.vtu)
   bool progress = false;                          // one line per settlement step
+  // Called with the curve so far after every converged settlement step (and
+  // after gravity: the point s = 0), so that the caller can write it out
+  // and a killed run leaves the curve it had reached. With
+  // adaptive_refinements the curve starts again with each pass.
+  std::function<void(const std::vector<FootingCurvePoint>&)> curve_changed;
 };
 
 // The case's [footing] (with [footing.fem]) on its section with `water`.

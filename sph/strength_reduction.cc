@@ -392,6 +392,7 @@ SrmResult run_strength_reduction(const core::Case& study_case,
       }
       result.trials.push_back(std::move(trial));
     }
+    if (options.trials_changed) options.trials_changed(result.trials);
     if (have_converged && have_failed && stable >= failing) {
       // Keep a consistent bracket: the largest converged F below the failed one.
       double below = 0.0;

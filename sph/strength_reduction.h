@@ -98,6 +98,9 @@ struct SrmResult {
 struct SrmOptions {
   // One line per trial (and the loading) to report progress.
   std::function<void(const std::string&)> progress;
+  // Called with every trial so far after each round of trials, so that the
+  // caller can write them out and a killed search leaves the trials it had run.
+  std::function<void(const std::vector<SrmTrial>&)> trials_changed;
 };
 
 // Raised when no bracket is found within srm.max_trials (exit status 1).

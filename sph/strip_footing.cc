@@ -253,6 +253,7 @@ SphFootingResult run_sph_strip_footing(const core::Case& study_case,
   const double ramp_time = 2.0 * settings.sph.ramp_settlement / speed;
   const double increment = settings.settlement / settings.steps;
   result.curve.push_back({0.0, solver.footing_force()[1] / result.model_width, solver.footing_force()[0], 0.0, 0.0});
+  if (options.curve_changed) options.curve_changed(result.curve);
   double sum_force = 0.0, sum_shear = 0.0, sum_settlement = 0.0, sum_weight = 0.0;
   double next_point = increment;
   const auto penetration_start = Clock::now();
@@ -278,6 +279,7 @@ SphFootingResult run_sph_strip_footing(const core::Case& study_case,
                                 sum_shear / sum_weight, solver.time(), solver.kinetic_energy()});
         sum_force = sum_shear = sum_settlement = sum_weight = 0.0;
         next_point += increment;
+        if (options.curve_changed) options.curve_changed(result.curve);
       }
       if (options.progress && seconds_since(last_report) > 0.5) {
         last_report = Clock::now();

@@ -76,6 +76,10 @@ struct SphFootingOptions {
   std::function<void(const SphFootingProgress&)> progress;
   // Where the HDF5 + XDMF fields go (the soil at rest and at the end); empty: none.
   std::filesystem::path snapshot_folder;
+  // Called with the curve so far after every new curve point (the first at
+  // rest, s = 0), so that the caller can write it out and a killed run
+  // leaves the curve it had reached.
+  std::function<void(const std::vector<SphFootingSample>&)> curve_changed;
 };
 
 // The footing's geometry in a model (exposed for tests): the box of the

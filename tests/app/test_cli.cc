@@ -7,6 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
+#include <thread>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "../test_support.h"
 
@@ -68,6 +74,72 @@ TEST(Cli, ElastoplasticAnalysesNameTheMissingStiffnessKeys) {
                                 command + "`"),
                 std::string::npos)
           << command << ": " << run.output;
+  }
+}
+
+// A killed FE footing run leaves the load–settlement curve it had reached:
+// footing_curve.csv is rewritten (atomically) after every settlement step.
+// The run is killed (SIGKILL: no handler can tidy up) once the file holds a
+// few steps; the file must then parse, start at s = 0 under no load and
+// carry the prescribed settlements in order, with pressures that rise and
+// stay below the Prandtl limit (2 + π) c_u.
+TEST(Cli, AKilledFootingRunLeavesTheCurveItReached) {
+  std::string text = read_text(std::string(SLOPELAB_SOURCE_DIR) + "/benchmarks/verification/footing-prandtl-undrained/case.toml");
+  text.replace(text.find("steps = 40"), 10, "steps = 400");
+  text.replace(text.find("mesh_size = 1.5"), 15, "mesh_size = 2.0");
+  const fs::path path = write_case("killed_footing", text);
+  const fs::path out = path.parent_path() / "out";
+  const fs::path curve_file = out / "footing_curve.csv";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(SLOPELAB_EXECUTABLE, SLOPELAB_EXECUTABLE, "footing", path.c_str(), "--solver", "fem", "--quiet", "-o",
+          out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  const auto count_lines = [&] {
+    std::ifstream file(curve_file);
+    std::string line;
+    int lines = 0;
+    while (std::getline(file, line)) ++lines;
+    return lines;
+  };
+  int status = 0;
+  bool ended_early = false;
+  for (int poll = 0; poll < 6000 && count_lines() < 6; ++poll) {  // up to 60 s
+    if (waitpid(child, &status, WNOHANG) == child) {
+      ended_early = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  if (!ended_early) {
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+  }
+  ASSERT_FALSE(ended_early) << "the run ended (status " << status << ") before it could be killed";
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_FALSE(fs::exists(out / "summary.json"));  // written only at the end
+  std::ifstream file(curve_file);
+  std::string line;
+  ASSERT_TRUE(std::getline(file, line));
+  EXPECT_EQ(line.rfind("settlement_m,settlement_over_width,pressure_kPa", 0), 0u) << line;
+  std::vector<std::pair<double, double>> rows;
+  while (std::getline(file, line)) {
+    std::istringstream row(line);
+    double settlement = 0.0, ratio = 0.0, pressure = 0.0;
+    char comma = 0;
+    ASSERT_TRUE(row >> settlement >> comma >> ratio >> comma >> pressure) << line;
+    rows.push_back({settlement, pressure});
+  }
+  ASSERT_GE(rows.size(), 5u);
+  const double prandtl = (2.0 + M_PI) * 100.0;  // kPa, c_u = 100 kPa
+  EXPECT_EQ(rows[0].first, 0.0);
+  EXPECT_NEAR(rows[0].second, 0.0, 1e-9);  // no surcharge: no load before the footing moves
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_NEAR(rows[k].first, 0.1 * k / 400, 1e-12) << "row " << k;
+    EXPECT_GT(rows[k].second, rows[k - 1].second) << "row " << k;
+    EXPECT_LT(rows[k].second, 1.05 * prandtl) << "row " << k;
   }
 }
 
