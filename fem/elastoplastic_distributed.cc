@@ -347,6 +347,7 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   }
 
   void accept_trial() override { solution = trial; }
+  double step_dot_rhs() const override { return step * rhs; }
   void restart_from_committed() override { solution = committed_solution; }
 
   double force_scale(double gravity) const override {

@@ -61,6 +61,7 @@ struct ElastoplasticSolver::Impl {
   IncrementLog solve_increment(const LoadState& target, int give_up_after = 0);
   enum class NewtonOutcome { decreased, not_decreased, singular };
   NewtonOutcome newton_iteration(double& norm, double gravity);
+  NewtonOutcome potential_line_search(double& norm, double gravity, double slope_at_start);
   bool elastic_iteration(double& norm, double gravity, bool plain);
   struct PathPoint {
     LoadState load;
@@ -89,6 +90,9 @@ struct ElastoplasticSolver::Impl {
   // The same at the trial point iterate + α step.
   virtual double assemble_trial(double alpha, double gravity, bool with_matrix) = 0;
   virtual void accept_trial() = 0;  // iterate ← trial point
+  // δ · (−R) at the point last assembled (δ the Newton step): the slope of
+  // the incremental potential along the step, up to the sign.
+  virtual double step_dot_rhs() const = 0;
   // step = K⁻¹ (−R), its constrained entries set by the active constraints;
   // false when K is singular (a mechanism has formed).
   virtual bool solve_newton_step() = 0;

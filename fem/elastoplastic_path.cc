@@ -119,8 +119,13 @@ IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target,
   }
 }
 
-// One Newton step from the iterate (−R and the tangent assembled there),
-// with a backtracking line search on ‖R‖ (Armijo with c = 1e-4). Without a
+// One Newton step from the iterate (−R and the tangent assembled there).
+// With Newton's method alone and a step that descends the incremental
+// potential (δᵀ K δ > 0, always for associated flow), the step length comes
+// from the line search on that potential (potential_line_search). Otherwise
+// (non-associated flow with an indefinite tangent, or the step of
+// newton-then-elastic, which is discarded when it does not reduce ‖R‖) it is
+// a backtracking line search on ‖R‖ (Armijo with c = 1e-4). Without a
 // decrease, the best step tried is taken (the residual is only piecewise
 // smooth where quadrature points switch between elastic and plastic, so
 // no step may decrease it) and the outcome says so. The tangent is
@@ -128,6 +133,9 @@ IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target,
 // assembled again with it. `norm` becomes ‖R‖ at the new iterate.
 ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::newton_iteration(double& norm, double gravity) {
   if (!solve_newton_step()) return NewtonOutcome::singular;
+  const double slope_at_start = step_dot_rhs();  // δᵀ K δ
+  if (setup.settings.iteration == "newton" && slope_at_start > 0.0)
+    return potential_line_search(norm, gravity, slope_at_start);
   double alpha = 1.0, trial_norm = 0.0, best_alpha = 1.0, best_norm = HUGE_VAL;
   bool decreased = false;
   for (int backtrack = 0;; ++backtrack) {
@@ -140,6 +148,71 @@ ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::newton_itera
   if (!decreased && setup.settings.iteration != "newton") return NewtonOutcome::not_decreased;  // not taken
   if (best_alpha != alpha || alpha != 1.0) trial_norm = assemble_trial(best_alpha, gravity, true);
   accept_trial();
+  norm = trial_norm;
+  return decreased ? NewtonOutcome::decreased : NewtonOutcome::not_decreased;
+}
+
+// The line search of nonlinear FE codes (Crisfield 1991, "Non-linear
+// Finite Element Analysis of Solids and Structures" vol. 1, §9.3; Matthies
+// & Strang 1979): the step length η makes the incremental potential Π
+// stationary along the Newton step δ, i.e. drives the slope
+//   s(η) = δ · (−R(u + η δ)) = −dΠ(u + η δ)/dη
+// towards zero, from s(0) = δᵀ K δ > 0. The slack test |s(η)| ≤ 0.8 s(0)
+// accepts a step that removes most of the slope; η = 1 is tried first and
+// usually passes. While s stays positive the step is too short and η is
+// doubled (up to 4); once s changes sign the root is bracketed and found by
+// regula falsi with the Illinois halving (no one-sided stagnation).
+//
+// Why not backtracking on ‖R‖: for perfect plasticity ‖R‖ is only piecewise
+// smooth, and where many points switch return zone (cohesionless soil,
+// whose Mohr–Coulomb apex is at zero stress next to the surface) the full
+// Newton step raises ‖R‖ and the backtracking settles for steps of 1/16 or
+// less, which reduce the residual a few per cent an iteration. Measured on
+// footing-ngamma-30-rough (B-bar, 1.5 m, 6 334 DOFs): 5 375 Newton
+// iterations and 418 s with backtracking, 1 233 and 103 s with this search,
+// q_u 293.7 kPa both (docs/fem-srm.md, "Line search on the potential").
+ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::potential_line_search(double& norm,
+                                                                                           double gravity,
+                                                                                           double slope_at_start) {
+  constexpr double slack = 0.8, longest = 4.0;
+  constexpr int max_trials = 5;  // after η = 1
+  double eta = 1.0;
+  double trial_norm = assemble_trial(eta, gravity, true);
+  bool matrix_at_eta = true;
+  // The bracket: s > 0 at short_eta; s < 0 at long_eta, or no admissible
+  // stress there (long_slope NaN).
+  double short_eta = 0.0, short_slope = slope_at_start, long_eta = 0.0, long_slope = 0.0;
+  bool bracketed = false;
+  int last_moved = 0;  // the end the last trial replaced: −1 short, +1 long
+  for (int trial = 0;; ++trial) {
+    const bool admissible = std::isfinite(trial_norm);
+    const double slope = admissible ? step_dot_rhs() : std::nan("");
+    if (admissible && std::abs(slope) <= slack * slope_at_start) break;
+    if (admissible && slope > 0.0) {
+      if (bracketed && last_moved == -1 && !std::isnan(long_slope)) long_slope *= 0.5;  // Illinois
+      short_eta = eta, short_slope = slope, last_moved = -1;
+    } else {
+      if (bracketed && last_moved == 1) short_slope *= 0.5;
+      long_eta = eta, long_slope = slope, last_moved = 1, bracketed = true;
+    }
+    if (trial == max_trials) break;
+    if (!bracketed) {
+      if (eta >= longest) break;  // still descending at the longest step: take it
+      eta = std::min(longest, 2.0 * eta);
+    } else if (std::isnan(long_slope)) {
+      eta = 0.5 * (short_eta + long_eta);
+    } else {
+      const double margin = 0.05 * (long_eta - short_eta);
+      eta = std::clamp((short_eta * long_slope - long_eta * short_slope) / (long_slope - short_slope),
+                       short_eta + margin, long_eta - margin);
+    }
+    trial_norm = assemble_trial(eta, gravity, false);
+    matrix_at_eta = false;
+  }
+  if (!std::isfinite(trial_norm) && short_eta > 0.0) eta = short_eta, matrix_at_eta = false;  // the longest admissible step
+  if (!matrix_at_eta) trial_norm = assemble_trial(eta, gravity, true);
+  accept_trial();
+  const bool decreased = std::isfinite(trial_norm) && trial_norm < norm;
   norm = trial_norm;
   return decreased ? NewtonOutcome::decreased : NewtonOutcome::not_decreased;
 }
