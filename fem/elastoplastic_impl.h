@@ -1,6 +1,6 @@
 #pragma once
 // Inside ElastoplasticSolver (fem/elastoplastic_solver.h): the load-path
-// logic — increments, cut-backs, Newton with the backtracking line search,
+// logic — increments, cut-backs, Newton with its line search,
 // strength reduction — written once here (fem/elastoplastic_path.cc) over a
 // small interface to the discretisation, which has two implementations:
 //  - serial (fem/elastoplastic_solver.cc): deal.II Triangulation, deal.II

@@ -168,9 +168,10 @@ ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::newton_itera
 // whose Mohr–Coulomb apex is at zero stress next to the surface) the full
 // Newton step raises ‖R‖ and the backtracking settles for steps of 1/16 or
 // less, which reduce the residual a few per cent an iteration. Measured on
-// footing-ngamma-30-rough (B-bar, 1.5 m, 6 334 DOFs): 5 375 Newton
-// iterations and 418 s with backtracking, 1 233 and 103 s with this search,
-// q_u 293.7 kPa both (docs/fem-srm.md, "Line search on the potential").
+// footing-ngamma-30-rough as it was (B-bar, 1.5 m, 6 334 DOFs): 5 375
+// Newton iterations and 418 s with backtracking, 1 621 and 125 s with this
+// search, q_u 293.7 kPa both (docs/fem-srm.md, "Line search on the
+// incremental potential").
 ElastoplasticSolver::Impl::NewtonOutcome ElastoplasticSolver::Impl::potential_line_search(double& norm,
                                                                                            double gravity,
                                                                                            double slope_at_start) {

@@ -29,16 +29,17 @@
 // Algorithm (de Souza Neto et al. 2008 §4.2, Box 4.2). The load path is cut
 // into increments; in each, Newton's method on (3) with the consistent
 // tangent K = ∫ Bᵀ D_alg B dΩ, which the return mappings provide, so that
-// the iterations converge quadratically near the solution. A backtracking
-// line search halves the Newton step until ‖R‖ decreases (Armijo), which
-// keeps the iterations from overshooting where whole zones yield at once. An
+// the iterations converge quadratically near the solution. A line search
+// on the incremental potential (Crisfield 1991 §9.3; backtracking on ‖R‖
+// for a step that does not descend it, fem/elastoplastic_path.cc) keeps
+// the iterations from overshooting where whole zones yield at once. An
 // increment that does not converge within max_iterations is halved (at most
 // max_cutbacks times); failing at the smallest increment is the
 // non-convergence that strength reduction reads as collapse (Griffiths &
 // Lane 1999). The linear systems (non-symmetric when ψ ≠ φ) are solved by
 // UMFPACK, whose symbolic analysis of the fixed sparsity pattern is done
 // once (ReusableUmfpack); the line search assembles the tangent only with
-// the full step (and again at a shorter step that is taken).
+// the full step (and again at another step that is taken).
 //
 // Code layout: the load path (increments, cut-backs, Newton and its line
 // search) is in fem/elastoplastic_path.cc, the per-cell kernel (stress

@@ -120,9 +120,10 @@ class ElastoplasticSolver {
   std::size_t refine_where_plastic(double fraction);
 
   // Loads from the committed state to `target` in `settings.load_steps`
-  // equal increments, each solved by Newton's method with a backtracking line
-  // search; an increment that does not converge within max_iterations is
-  // halved, at most max_cutbacks times. Commits every converged increment.
+  // equal increments, each solved by Newton's method with a line search
+  // (fem/elastoplastic_path.cc); an increment that does not converge within
+  // max_iterations is halved, at most max_cutbacks times. Commits every
+  // converged increment.
   LoadPathResult advance(const LoadState& target, int n_increments);
 
   // Strength reduction from the committed (equilibrium) state at the
