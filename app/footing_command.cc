@@ -195,7 +195,7 @@ nlohmann::json run_fem_footing(const core::Case& study_case, const fs::path& fol
   summary["footing"] = footing_json(study_case, result);
   summary["section"] = section_json(study_case);
   if (!output_rank) return summary;
-  core::write_file_atomically(folder / "footing_curve.csv", curve_csv(result.curve, width));
+  // footing_curve.csv holds the whole curve already (curve_changed).
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   if (figure) draw_figure("plot_footing.py", folder, !progress);
   return summary;
@@ -293,7 +293,7 @@ nlohmann::json run_sph_footing(const core::Case& study_case, const fs::path& fol
   nlohmann::json summary = core::summary_header("footing", study_case.path, study_case.title, study_case.input_json);
   summary["footing"] = sph_footing_json(study_case, result);
   summary["section"] = section_json(study_case);
-  core::write_file_atomically(folder / "footing_curve.csv", sph_curve_csv(result.curve, width));
+  // footing_curve.csv holds the whole curve already (curve_changed).
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   if (figure) draw_figure("plot_footing.py", folder, !progress);
   return summary;

@@ -351,7 +351,7 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const fs::path& folder,
   core::CsvTable slip({"x", "y"});
   for (const core::Point& point : result.slip_line) slip.add_row(std::vector<double>{point.x, point.y});
   if (!output_rank) return summary;
-  core::write_file_atomically(folder / "srm_trials.csv", trials_csv(result.trials));
+  // srm_trials.csv holds every trial already (trials_changed).
   core::write_file_atomically(folder / "slip_line.csv", slip.str());
   core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
   return summary;
@@ -393,7 +393,7 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const fs::path& folder,
          << result.trials[k].factor << ".csv";
     core::write_file_atomically(folder / "histories" / name.str(), sph_trial_history_csv(result.trials[k]));
   }
-  core::write_file_atomically(folder / "trials.csv", sph_trials_csv(result.trials));
+  // trials.csv holds every trial already (trials_changed).
   core::write_file_atomically(folder / "displacement_histories.csv", sph_histories_csv(result));
   core::write_file_atomically(folder / "slip_line.csv", slip.str());
   core::write_file_atomically(folder / "failure_particles.csv", sph_failure_particles_csv(result));
