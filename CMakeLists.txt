@@ -17,6 +17,47 @@ endif()
 
 option(SLOPELAB_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SLOPELAB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SLOPELAB_BUILD_FUZZERS "Build the libFuzzer harnesses of tests/fuzz (needs clang)" OFF)
+# Sanitizer builds (docs/reliability.md, scripts/sanitize.sh):
+#   address,undefined  the whole project and its test suite under
+#                      AddressSanitizer and UndefinedBehaviorSanitizer;
+#   thread             ThreadSanitizer of the OpenMP SPH and LEM tests only
+#                      (clang with LLVM's OpenMP runtime, whose barriers
+#                      ThreadSanitizer understands through the Archer tool;
+#                      GCC's libgomp is not instrumented and every parallel
+#                      region would be reported).
+set(SLOPELAB_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address,undefined or thread")
+set_property(CACHE SLOPELAB_SANITIZE PROPERTY STRINGS "" "address,undefined" "thread")
+if(SLOPELAB_SANITIZE STREQUAL "thread")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLOPELAB_SANITIZE=thread needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  set(SLOPELAB_THREAD_TESTS_ONLY ON)
+  set(SLOPELAB_BUILD_BENCHMARKS OFF)
+elseif(SLOPELAB_SANITIZE AND NOT SLOPELAB_SANITIZE STREQUAL "address,undefined")
+  message(FATAL_ERROR "SLOPELAB_SANITIZE is '${SLOPELAB_SANITIZE}'; allowed: empty, address,undefined, thread")
+endif()
+if(SLOPELAB_BUILD_FUZZERS)
+  # libFuzzer (scripts/fuzz.sh): every library instrumented for coverage and
+  # checked by AddressSanitizer and UndefinedBehaviorSanitizer; the
+  # harnesses of tests/fuzz link the fuzzing engine.
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SLOPELAB_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizers/ubsan-ignore.txt
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SLOPELAB_SANITIZE)
+  # Every undefined behaviour ends the program (a test cannot pass over it);
+  # frame pointers give whole stacks in the reports.
+  add_compile_options(-fsanitize=${SLOPELAB_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${SLOPELAB_SANITIZE})
+  if(SLOPELAB_SANITIZE STREQUAL "address,undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
 
 find_package(CGAL REQUIRED)
 find_package(tomlplusplus REQUIRED)
@@ -26,7 +67,13 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 # Boost.Math (header-only): the normal CDF and its inverse of core/random_variable.
 find_package(Boost 1.74 REQUIRED CONFIG)
 find_package(OpenMP REQUIRED)
-find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+# The ThreadSanitizer and fuzzing builds compile core, lem and sph only.
+if(SLOPELAB_THREAD_TESTS_ONLY OR (SLOPELAB_BUILD_FUZZERS AND NOT SLOPELAB_BUILD_TESTS))
+  set(SLOPELAB_WITHOUT_FEM ON)
+  set(SLOPELAB_BUILD_BENCHMARKS OFF)
+else()
+  find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -36,14 +83,23 @@ configure_file(core/version.h.in ${CMAKE_BINARY_DIR}/generated/core/version.h @O
 # lem, fem, sph depends on core only; only fem includes deal.II).
 add_subdirectory(core)
 add_subdirectory(lem)
-add_subdirectory(fem)
 add_subdirectory(sph)
-add_subdirectory(coupling)
-add_subdirectory(app)
+if(NOT SLOPELAB_WITHOUT_FEM)
+  add_subdirectory(fem)
+  add_subdirectory(coupling)
+  add_subdirectory(app)
+endif()
 
 if(SLOPELAB_BUILD_TESTS)
   enable_testing()
-  add_subdirectory(tests)
+  if(SLOPELAB_THREAD_TESTS_ONLY)
+    add_subdirectory(tests/threads)
+  else()
+    add_subdirectory(tests)
+  endif()
+endif()
+if(SLOPELAB_BUILD_FUZZERS AND NOT SLOPELAB_BUILD_TESTS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(SLOPELAB_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks/perf)

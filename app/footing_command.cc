@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/memory_estimate.h"
 #include "core/material_keys.h"
 #include "coupling/footing_run.h"
 #include "coupling/parallel_session.h"
@@ -23,6 +24,7 @@ int run_footing(const RunOptions& options, const std::string& solver) {
     throw core::CaseError({study_case.path +
                            ":1:1: footing: missing required table for `slopelab footing` (expected a [footing] table)"});
   core::require_elastoplastic_keys(study_case, "slopelab footing --solver " + solver);
+  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "footing", solver));
   // MPI for the FE footing only (the SPH footing runs threaded).
   std::optional<coupling::ParallelSession> session;
   if (solver == "fem") session.emplace();
@@ -31,6 +33,7 @@ int run_footing(const RunOptions& options, const std::string& solver) {
   const fs::path folder = output_folder(options);
   coupling::RunSettings run;
   run.progress = !options.quiet && !options.json;
+  run.nan_injection.at_step = options.inject_nan_at_step;
   run.checkpoint = true;
   run.resume = options.resume;
   const nlohmann::json summary = solver == "sph" ? coupling::run_sph_footing(study_case, water, folder, run)

@@ -4,7 +4,10 @@
 // before any computation; 1 numerical or runtime failure during a run.
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 
@@ -21,6 +24,8 @@
 #include "app/run_options.h"
 #include "core/case.h"
 #include "core/case_schema.h"
+#include "core/checkpoint.h"
+#include "core/output.h"
 #include "core/version.h"
 #include "coupling/pore_pressure_source.h"
 #include "coupling/rainfall_study.h"
@@ -32,6 +37,31 @@ using slopelab::app::RunOptions;
 
 constexpr int input_error_status = 2;
 constexpr int run_error_status = 1;
+
+// A run that stopped with an error leaves its result folder marked:
+// summary.json says "failed" and why, so that nobody takes the partial
+// results there (or an earlier run's summary) for a finished analysis.
+// Best effort: on a full disk or an unwritable folder the message on the
+// terminal is all there is. Under mpirun only rank 0 writes.
+void mark_failed(const CLI::App& app, const RunOptions& options, const std::string& error) {
+  const auto commands = app.get_subcommands();
+  if (commands.empty() || options.case_path.empty()) return;
+  const char* rank = std::getenv("OMPI_COMM_WORLD_RANK");
+  if (rank && std::string(rank) != "0") return;
+  const std::filesystem::path folder = slopelab::app::output_folder(options);
+  std::error_code exists_error;
+  if (!std::filesystem::is_directory(folder, exists_error)) return;
+  nlohmann::json summary{{"program", "slopelab"},
+                         {"version", slopelab::version_string},
+                         {"command", commands.front()->get_name()},
+                         {"status", "failed"},
+                         {"error", error},
+                         {"case", options.case_path}};
+  try {
+    slopelab::core::write_file_atomically(folder / "summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception&) {
+  }
+}
 
 std::string version_text() {
   return std::string("slopelab ") + slopelab::version_string + ", deal.II " +
@@ -101,14 +131,24 @@ int main(int argc, char** argv) {
   } catch (const slopelab::core::CaseError& error) {
     std::cerr << error.what() << "\n";
     return input_error_status;
+  } catch (const slopelab::coupling::StudyResumeRefused& error) {
+    std::cerr << "slopelab: study: " << error.what() << "\n";
+    return run_error_status;
   } catch (const slopelab::coupling::StudyError& error) {
     std::cerr << "slopelab: study: " << error.what() << "\n";
+    mark_failed(app, options, error.what());
     return run_error_status;
   } catch (const slopelab::coupling::UnavailableWaterSource& error) {
     std::cerr << error.what() << "\n";
     return input_error_status;
+  } catch (const slopelab::core::CheckpointError& error) {
+    // A checkpoint that cannot be resumed: nothing was run, the folder is
+    // left as it was.
+    std::cerr << "slopelab: error: " << error.what() << "\n";
+    return run_error_status;
   } catch (const std::exception& error) {
     std::cerr << "slopelab: error: " << error.what() << "\n";
+    mark_failed(app, options, error.what());
     return run_error_status;
   }
 }

@@ -20,6 +20,9 @@ CLI::App* add_analysis_command(CLI::App& app, const std::string& name, const std
                       "Result folder (default results/<case name>)");
   command->add_flag("--json", options.json, "Print the summary as JSON on stdout");
   command->add_flag("-q,--quiet", options.quiet, "No progress or notes on the terminal");
+  // Not in the help: the tests' way to show that a NaN in a solver's state
+  // is caught (docs/reliability.md).
+  command->add_option("--inject-nan", options.inject_nan_at_step)->group("");
   return command;
 }
 

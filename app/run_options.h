@@ -14,6 +14,9 @@ struct RunOptions {
   bool json = false;       // print the summary on stdout
   bool quiet = false;      // no progress or notes on the terminal
   bool resume = false;     // runout, SPH footing: continue from the last checkpoint
+  // Tests (hidden --inject-nan STEP): a NaN in the solver's state at this
+  // step (core/non_finite_state.h); negative: none.
+  long inject_nan_at_step = -1;
 };
 
 // The folder results go to: the -o value, else results/<case file stem>.

@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "core/memory_estimate.h"
 #include "core/case.h"
 #include "coupling/pore_pressure_source.h"
 #include "coupling/runout_run.h"
@@ -18,10 +19,12 @@ int run_runout(const RunOptions& options) {
     throw core::CaseError({study_case.path +
                            ":1:1: sph: missing required table for `slopelab runout` (expected an "
                            "[sph] table with at least dx)"});
+  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "runout", "sph"));
   const coupling::WaterField water = coupling::make_water_field(study_case);
   const fs::path folder = output_folder(options);
   coupling::RunSettings run;
   run.progress = !options.quiet && !options.json;
+  run.nan_injection.at_step = options.inject_nan_at_step;
   run.checkpoint = true;
   run.resume = options.resume;
   const coupling::RunoutRun runout = coupling::run_runout(study_case, water, folder, run);

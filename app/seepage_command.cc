@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <iostream>
 
+#include "core/memory_estimate.h"
 #include "core/case.h"
 #include "coupling/parallel_session.h"
 #include "coupling/seepage_run.h"
@@ -46,10 +47,12 @@ int run_seepage(const RunOptions& options) {
                            ":1:1: seepage: missing required table for `slopelab seepage` (expected a [seepage] table)"});
   const std::vector<std::string> problems = core::check_seepage_case(study_case);
   if (!problems.empty()) throw core::CaseError(problems);
+  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "seepage", ""));
   const coupling::ParallelSession session;  // deal.II is built with MPI; serial runs initialise it too
   const fs::path folder = output_folder(options);
   coupling::RunSettings run;
   run.progress = !options.quiet && !options.json;
+  run.nan_injection.at_step = options.inject_nan_at_step;
   const coupling::SeepageRun seepage = coupling::run_seepage(study_case, folder, run);
   const fem::SeepageAnalysisResult& result = seepage.result;
   if (!session.output_rank()) return result.failure ? 1 : 0;

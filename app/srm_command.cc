@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/memory_estimate.h"
 #include "core/material_keys.h"
 #include "coupling/parallel_session.h"
 #include "coupling/pore_pressure_source.h"
@@ -54,11 +55,13 @@ int run_srm(const RunOptions& options, const std::string& solver) {
                            ":1: sph: missing required table for `slopelab srm --solver sph` (expected an [sph] "
                            "table with at least dx)"});
   core::require_elastoplastic_keys(study_case, "slopelab srm --solver " + solver);  // before any work
+  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "srm", solver));
   const coupling::ParallelSession session;
   const coupling::WaterField water = coupling::make_water_field(study_case);
   const fs::path folder = output_folder(options);
   coupling::RunSettings run;
   run.progress = !options.quiet && !options.json;
+  run.nan_injection.at_step = options.inject_nan_at_step;
   run.checkpoint = true;
   run.resume = options.resume;
   const nlohmann::json summary = solver == "sph" ? coupling::run_sph_srm(study_case, water, folder, run)

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "core/memory_estimate.h"
 #include "core/case.h"
 #include "coupling/parallel_session.h"
 #include "coupling/rainfall_study.h"
@@ -48,11 +49,13 @@ int run_study(const RunOptions& options, bool resume) {
     throw core::CaseError({study_case.path +
                            ":1:1: study: missing required table for `slopelab study` (expected a "
                            "[study] table, see docs/case-file.md)"});
+  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "study", ""));
   const coupling::ParallelSession session;  // the seepage and FE stages run deal.II
   const fs::path folder = output_folder(options);
   coupling::StudyOptions study_options;
   study_options.folder = folder;
   study_options.resume = resume;
+  study_options.nan_injection.at_step = options.inject_nan_at_step;
   const bool chatty = !options.quiet && !options.json;
   if (chatty) study_options.log = [](const std::string& line) { std::cout << "  " << line << std::endl; };
   const bool terminal = chatty && isatty(fileno(stderr));

@@ -12,6 +12,7 @@ add_library(slopelab_core
   case_study.cc
   case_schema.cc
   material.cc
+  memory_estimate.cc
   output.cc
   phreatic_surface.cc
   polyline.cc

@@ -53,6 +53,10 @@ struct CircleSpec {
   double x = 0.0, y = 0.0, r = 0.0;  // m
 };
 
+// The most circles one grid search may try (nx × ny × radii): 10^8 take
+// about 10 minutes per method on one core (docs/performance.md).
+inline constexpr double max_grid_circles = 1e8;
+
 struct GridSearchSpec {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;  // m
   int nx = declared_integer("lem.search.grid.nx");

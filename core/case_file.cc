@@ -358,6 +358,14 @@ std::optional<LemSettings> read_lem(const TableReader& top, const std::vector<Ma
     lem.grid.nx = static_cast<int>(grid->integer("nx").value_or(lem.grid.nx));
     lem.grid.ny = static_cast<int>(grid->integer("ny").value_or(lem.grid.ny));
     lem.grid.radii = static_cast<int>(grid->integer("radii").value_or(lem.grid.radii));
+    // Each key may reach 1000, but not all three at once: 10^9 circles (and
+    // their refinement) would take hours on a workstation without a result.
+    const double circles = static_cast<double>(lem.grid.nx) * lem.grid.ny * lem.grid.radii;
+    if (circles > max_grid_circles)
+      grid->error("radii", "nx x ny x radii = " + schema::format_number(circles) + " circles, more than the " +
+                               schema::format_number(max_grid_circles) +
+                               " one search may try (about 10 min per method on one core); a coarser grid "
+                               "followed by the refinement around the best circle finds the same minimum");
     if (grid->has("radius")) {
       if (auto radius = grid->number_pair("radius")) {
         if (radius->first <= 0.0) grid->error("radius", "radii must be positive");

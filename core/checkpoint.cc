@@ -47,7 +47,12 @@ CheckpointReader read_checkpoint_file(const std::filesystem::path& path, const C
   if (!in) throw CheckpointError("cannot read the checkpoint " + path.string());
   std::ostringstream content;
   content << in.rdbuf();
-  CheckpointReader header(content.str());
+  return read_checkpoint_bytes(content.str(), path, format);
+}
+
+CheckpointReader read_checkpoint_bytes(std::string content, const std::filesystem::path& path,
+                                       const CheckpointFormat& format) {
+  CheckpointReader header(std::move(content));
   std::uint64_t length = 0;
   std::uint32_t checksum = 0;
   try {

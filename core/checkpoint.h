@@ -68,10 +68,17 @@ class CheckpointReader {
     offset_ += sizeof(T);
     return value;
   }
+  // A count of items to read that take at least `bytes_per_item` each: a
+  // count the rest of the data cannot hold is refused before anything is
+  // allocated for it.
+  std::size_t get_count(std::size_t bytes_per_item) {
+    const auto n = get<std::uint64_t>();
+    if (n > (data_.size() - offset_) / bytes_per_item) throw CheckpointError("checkpoint truncated");
+    return static_cast<std::size_t>(n);
+  }
   template <class T>
   std::vector<T> get_vector() {
-    const auto n = get<std::uint64_t>();
-    if (n > (data_.size() - offset_) / sizeof(T)) throw CheckpointError("checkpoint truncated");
+    const auto n = get_count(sizeof(T));
     std::vector<T> values(n);
     if (n) std::memcpy(static_cast<void*>(values.data()), data_.data() + offset_, n * sizeof(T));
     offset_ += n * sizeof(T);
@@ -118,6 +125,9 @@ void write_checkpoint_file(const std::filesystem::path& path, const CheckpointWr
 // another version, shorter or longer than its recorded length, or when its
 // data do not match their CRC-32 (an altered or damaged file).
 CheckpointReader read_checkpoint_file(const std::filesystem::path& path, const CheckpointFormat& format);
+// The same for a file's `content` already read; `path` names it in messages.
+CheckpointReader read_checkpoint_bytes(std::string content, const std::filesystem::path& path,
+                                       const CheckpointFormat& format);
 // The part of rank `rank` of `n_ranks` in a checkpoint written by every
 // MPI rank: `file` itself on one rank, else file with ".rank-K-of-N"
 // before its extension.

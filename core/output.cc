@@ -101,6 +101,9 @@ nlohmann::json summary_header(const std::string& command, const std::string& cas
   header["program"] = "slopelab";
   header["version"] = slopelab::version_string;
   header["command"] = command;
+  // A summary is written when its analysis has finished; a run that stops
+  // with an error leaves "failed" instead (app/main.cc).
+  header["status"] = "completed";
   header["case"] = case_path;
   header["title"] = title;
   header["input"] = nlohmann::json::parse(input_json, nullptr, false);

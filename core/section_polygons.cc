@@ -100,8 +100,20 @@ void Section::build_polygons() {
       cgal_polygons.push_back(std::move(polygon));
     }
   }
+  // Pairs whose bounding boxes share no area cannot overlap: only the
+  // others go to the exact (and costly) intersection, so that a section of
+  // thousands of stacked layers is checked in a fraction of a second rather
+  // than the quadratically many intersections taking minutes.
+  std::vector<CGAL::Bbox_2> boxes;
+  for (const CgalPolygon& polygon : cgal_polygons) boxes.push_back(polygon.bbox());
+  const auto boxes_share_area = [&](std::size_t a, std::size_t b) {
+    const double width = std::min(boxes[a].xmax(), boxes[b].xmax()) - std::max(boxes[a].xmin(), boxes[b].xmin());
+    const double height = std::min(boxes[a].ymax(), boxes[b].ymax()) - std::max(boxes[a].ymin(), boxes[b].ymin());
+    return width > geometry_tolerance && height > geometry_tolerance;
+  };
   for (std::size_t a = 0; a < cgal_polygons.size(); ++a)
     for (std::size_t b = a + 1; b < cgal_polygons.size(); ++b) {
+      if (!boxes_share_area(a, b)) continue;
       const double area = overlap_area(cgal_polygons[a], cgal_polygons[b]);
       if (area > 1e-9) {
         std::ostringstream what;

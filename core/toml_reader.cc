@@ -9,6 +9,14 @@ namespace slopelab::core {
 
 namespace {
 
+// A TOML number as a double. toml++'s value<double>() refuses an integer
+// that a double does not hold exactly (2^53 + 1 and beyond) and would leave
+// nothing to read; the nearest double is what such an input means.
+double number_of(const toml::node& node) {
+  if (const auto* integer = node.as_integer()) return static_cast<double>(integer->get());
+  return node.as_floating_point()->get();
+}
+
 std::string join(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + "." + key;
 }
@@ -159,7 +167,7 @@ std::optional<double> TableReader::element_number(const std::string& key,
                             " (expected " + kind_name(spec(key).kind) + ")");
     return std::nullopt;
   }
-  const double value = node.value<double>().value();
+  const double value = number_of(node);
   if (!std::isfinite(value)) {
     diagnostics_->error(node.source(), key_path(key), "an element is not a finite number");
     return std::nullopt;
@@ -174,7 +182,7 @@ std::optional<double> TableReader::number(const std::string& key) const {
     type_error(key, *node);
     return std::nullopt;
   }
-  const double value = node->value<double>().value();
+  const double value = number_of(*node);
   if (!check_number(key, *node, value)) return std::nullopt;
   return value;
 }
@@ -352,7 +360,7 @@ std::optional<std::pair<double, double>> TableReader::number_or_pair(const std::
   const toml::node* node = find(key);
   if (!node) return std::nullopt;
   if (!node->is_number()) return pair_of_numbers(key, *node);
-  const double value = node->value<double>().value();
+  const double value = number_of(*node);
   if (!check_number(key, *node, value)) return std::nullopt;
   return std::pair{value, value};
 }

@@ -29,6 +29,7 @@ nlohmann::json run_fem_footing(const core::Case& study_case, const WaterField& w
   // mpirun); --resume continues from it (docs/fem-srm.md).
   if (run.checkpoint) footing_options.checkpoint_file = folder / "footing_checkpoint.bin";
   footing_options.resume = run.resume;
+  footing_options.nan_injection = run.nan_injection;
   // Under `mpirun -np N` every rank runs the footing on its share of the
   // mesh and ends with the same curve; rank 0 prints and writes the tables
   // and the figure (the VTU file is written by all ranks together).
@@ -61,6 +62,7 @@ nlohmann::json run_sph_footing(const core::Case& study_case, const WaterField& w
   // continues from the last one (docs/sph.md).
   if (run.checkpoint) footing_options.checkpoint_file = folder / "footing_checkpoint.bin";
   footing_options.resume = run.resume;
+  footing_options.nan_injection = run.nan_injection;
   // The curve so far, after every point: a killed run leaves it readable.
   const double width = study_case.footing->width;
   footing_options.curve_changed = [&folder, width](const std::vector<sph::SphFootingSample>& curve) {

@@ -58,11 +58,11 @@ class StudyState {
     try {
       in >> stored;
     } catch (const nlohmann::json::exception& error) {
-      throw StudyError(path_.string() + ": unreadable study state (" + error.what() +
+      throw StudyResumeRefused(path_.string() + ": unreadable study state (" + error.what() +
                        "); delete it or run without --resume");
     }
     if (stored.value("version", 0) != state_version || stored.value("case_key", "") != key_)
-      throw StudyError(path_.string() +
+      throw StudyResumeRefused(path_.string() +
                        ": this folder holds a study of a different (or edited) case file; run without "
                        "--resume to start again, or use another -o folder");
     state_ = std::move(stored);
@@ -176,6 +176,7 @@ std::unique_ptr<fem::SeepagePorePressure> seepage_stage(const core::Case& study_
   const auto start = std::chrono::steady_clock::now();
   fem::SeepageRunOptions run_options;
   run_options.vtu_folder = folder;
+  run_options.nan_injection = options.nan_injection;
   fem::SeepageAnalysisResult seepage = fem::run_seepage_analysis(study_case, run_options);
   const nlohmann::json summary = fem::write_seepage_outputs(study_case, seepage, folder);
   if (seepage.failure)
@@ -414,10 +415,13 @@ void runout_stage(const core::Case& study_case, const fem::SeepagePorePressure& 
   run_options.resume = options.resume;
   run_options.pore_pressure = runout_pore_pressure(field, *result.failure_time, study);
   run_options.pore_pressure_carried = run_options.pore_pressure != nullptr;
+  run_options.nan_injection = options.nan_injection;
   try {
     result.runout_result = sph::run_runout(study_case, run_options);
   } catch (const core::CaseError&) {
     throw;
+  } catch (const core::NonFiniteState&) {
+    throw;  // a fault, not a runout that did not finish: the study stops (exit 1)
   } catch (const std::exception& error) {
     result.runout_status = std::string("failed: ") + error.what();
     result.warnings.push_back("the SPH runout did not finish: " + std::string(error.what()));

@@ -44,6 +44,12 @@ class StudyError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+// The folder holds another (or an edited) case's study, or its state cannot
+// be read: nothing was run, and the folder is left as it was.
+class StudyResumeRefused : public StudyError {
+ public:
+  using StudyError::StudyError;
+};
 
 struct StudyOptions {
   std::filesystem::path folder;  // results and stage state
@@ -52,6 +58,9 @@ struct StudyOptions {
   std::function<void(const std::string&)> log;
   // SPH progress (simulated time, steps/s) during the runout.
   std::function<void(const sph::RunoutProgress&)> runout_progress;
+  // Tests (--inject-nan): a NaN in the seepage field stored at this output
+  // index and in the runout's state at this step (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 // With [lem.probabilistic]: one method's FOS statistics at one time.

@@ -1,5 +1,7 @@
 #pragma once
 // What every analysis run of a command is told besides its case and water.
+#include "core/non_finite_state.h"
+
 namespace slopelab::coupling {
 
 struct RunSettings {
@@ -7,6 +9,8 @@ struct RunSettings {
   bool figure = true;       // draw the PNG figures (scripts/plot_*.py)
   bool checkpoint = false;  // write checkpoints into the result folder
   bool resume = false;      // continue from the checkpoint found there
+  // Tests (--inject-nan): a NaN in the solver's state at this step.
+  core::NanInjection nan_injection;
 };
 
 }  // namespace slopelab::coupling

@@ -32,6 +32,7 @@ RunoutRun run_runout(const core::Case& study_case, const WaterField& water, cons
   // last one (docs/sph.md).
   if (run.checkpoint) run_options.checkpoint_file = folder / "checkpoint.bin";
   run_options.resume = run.resume;
+  run_options.nan_injection = run.nan_injection;
   // Pore water from [water] (phreatic line, ru, rising table, FE seepage):
   // effective stresses and the pore-pressure gradient force.
   run_options.pore_pressure = water.field_if_wet();

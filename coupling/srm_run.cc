@@ -29,6 +29,7 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water
   // --resume continues from it (docs/fem-srm.md).
   if (run.checkpoint) srm_options.checkpoint_file = folder / "srm_checkpoint.bin";
   srm_options.resume = run.resume;
+  srm_options.nan_injection = run.nan_injection;
   // Under `mpirun -np N` every rank runs the strength reduction on its
   // share of the mesh (fem/mechanics/elastoplastic_distributed.cc) and ends with the
   // same result; rank 0 prints and writes the tables (the VTU files are
@@ -66,6 +67,7 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const WaterField& water
   // part under mpirun); --resume continues from it (docs/sph-srm.md).
   if (run.checkpoint) srm_options.checkpoint_file = folder / "srm_checkpoint.bin";
   srm_options.resume = run.resume;
+  srm_options.nan_injection = run.nan_injection;
   // Under `mpirun -np N` every rank runs the strength reduction (the ranks
   // take trials, sph/analyses/trial_ranks.h) and ends with the same result; rank 0
   // prints and writes the files.

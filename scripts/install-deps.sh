@@ -3,6 +3,8 @@
 # list below says what each one is for). Idempotent: when everything is present it
 # returns in well under a second without touching apt. Non-interactive; run
 # as root (or with sudo available).
+# Usage: scripts/install-deps.sh [--sanitizers]
+#   --sanitizers  also the tools of scripts/sanitize.sh and scripts/fuzz.sh
 set -euo pipefail
 
 packages=(
@@ -36,6 +38,16 @@ packages=(
   # the study report's test opens the page in headless Chromium (every figure must load)
   chromium
 )
+if [[ "${1:-}" == "--sanitizers" ]]; then
+  packages+=(
+    # libFuzzer and ThreadSanitizer come with clang; llvm brings llvm-symbolizer
+    # (readable sanitizer stacks) and llvm-profdata / llvm-cov (fuzzing coverage)
+    clang llvm
+    # LLVM's OpenMP runtime and its Archer tool, which tells ThreadSanitizer
+    # about OpenMP's barriers and locks (GCC's libgomp is not instrumented)
+    libomp-dev
+  )
+fi
 
 missing=()
 for package in "${packages[@]}"; do

@@ -23,6 +23,7 @@ slopelab_test(test_core unit
   core/test_declared_defaults.cc
   core/test_output.cc
   core/test_checkpoint.cc
+  core/test_limits.cc
   core/test_probability.cc
   core/test_docs.cc)
 # The SPH and FE test programs take every file of their folder.
@@ -43,6 +44,7 @@ slopelab_test(test_coupling unit coupling/test_slip_comparison.cc coupling/test_
   coupling/test_verification.cc)
 slopelab_test(test_cli integration app/test_cli.cc)
 slopelab_test(test_compare integration app/test_compare.cc)
+slopelab_test(test_faults integration app/test_faults.cc)
 # The reduced rain study runs once (a ctest fixture); its tests read the folder.
 set(study_quick_folder ${CMAKE_BINARY_DIR}/test-output/study_quick)
 add_test(NAME study_quick_run
@@ -62,8 +64,19 @@ target_compile_definitions(test_study PRIVATE
 gtest_discover_tests(test_study PROPERTIES LABELS integration FIXTURES_REQUIRED study_quick
                      DISCOVERY_TIMEOUT 60)
 add_dependencies(test_study slopelab)
+# Every long command killed with SIGKILL at random moments, then resumed.
+add_executable(test_kill_resume app/test_kill_resume.cc)
+target_link_libraries(test_kill_resume PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_kill_resume PRIVATE
+  SLOPELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SLOPELAB_EXECUTABLE="$<TARGET_FILE:slopelab>"
+  STUDY_QUICK_FOLDER="${study_quick_folder}")
+gtest_discover_tests(test_kill_resume PROPERTIES LABELS integration FIXTURES_REQUIRED study_quick
+                     DISCOVERY_TIMEOUT 60)
+add_dependencies(test_kill_resume slopelab)
 add_dependencies(test_cli slopelab)
 add_dependencies(test_compare slopelab)
+add_dependencies(test_faults slopelab)
 add_dependencies(test_lem_verification slopelab)
 # The distributed seepage solver on 2 ranks against 1 rank (the same heads to
 # 1e-8 relative). Open
@@ -193,3 +206,4 @@ if(SLOPELAB_MPIEXEC)
     endforeach()
   endforeach()
 endif()
+add_subdirectory(fuzz)

@@ -395,6 +395,22 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
     return true;
   }
 
+  std::string non_finite_committed_value() const override {
+    std::string local;
+    for (const auto i : owned)
+      if (!std::isfinite(committed_solution(i))) {
+        local = "displacement DoF " + std::to_string(i) + " = " + std::to_string(committed_solution(i)) + " m";
+        break;
+      }
+    const bool any = dealii::Utilities::MPI::logical_or(!local.empty(), communicator);
+    if (any && local.empty()) return "displacement not finite (a DoF of another MPI rank)";
+    return local;
+  }
+  void poison_committed_state() override {
+    if (owned.n_elements() > 0) committed_solution(owned.nth_index_in_set(owned.n_elements() / 2)) = std::nan("");
+    committed_solution.compress(dealii::VectorOperation::insert);
+  }
+
   void commit_iterate() override {
     previous_committed_solution = committed_solution;
     committed_solution = solution;

@@ -43,6 +43,7 @@ struct ElastoplasticSolver::Impl {
   bool trial_admissible = true;   // every stress update of the last assembly converged (all ranks)
   double footing_force = 0.0;     // (5), committed state
   long n_factorisations = 0;
+  long committed_increments = 0;  // converged increments since the solver was built
   // The factorised elastic matrix K_e belongs to the active constraints
   // (gravity or footing) and the layer models; false when either changed.
   bool elastic_matrix_current = false;
@@ -73,6 +74,9 @@ struct ElastoplasticSolver::Impl {
   LoadPathResult reduce_strength(double target_factor, int n_increments, double smallest_increment);
   void reset(double strength_factor);
   std::size_t refine_where_plastic(double fraction);
+  // core::NonFiniteState when the committed state holds a NaN or an
+  // infinity: before each increment starts from it.
+  void check_committed_state(const LoadState& target) const;
 
   // --- the discretisation --------------------------------------------------
   // Mesh, DoFs, constraints, matrix, F_ext (after build_models).
@@ -106,6 +110,11 @@ struct ElastoplasticSolver::Impl {
   virtual double force_scale(double gravity) const = 0;
   // committed ← iterate, trial quadrature states; footing_force.
   virtual void commit_iterate() = 0;
+  // Empty when every entry of the committed displacement is finite, else
+  // which DoF is not (collective: the same answer's emptiness on all ranks).
+  virtual std::string non_finite_committed_value() const = 0;
+  // Tests: one entry of the committed displacement becomes NaN (collective).
+  virtual void poison_committed_state() = 0;
   // The footing begins to push: its reference displacement is the committed one.
   virtual void start_footing() = 0;
   // Zero displacement, stress and history.

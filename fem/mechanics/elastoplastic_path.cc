@@ -79,6 +79,17 @@ bool restart_anderson(const IncrementLog& log, unsigned anderson_depth) {
 //    the loose-sand footing benchmark (benchmarks/verification/
 //    seed002-loose-sand); the elastic matrix is positive definite, its step
 //    always defined and bounded.
+void ElastoplasticSolver::Impl::check_committed_state(const LoadState& target) const {
+  const std::string bad = non_finite_committed_value();
+  if (bad.empty()) return;
+  std::ostringstream message;
+  message << "FE state not finite after " << committed_increments << " converged increments (committed gravity factor "
+          << committed_load.gravity << ", settlement " << committed_load.settlement << " m, strength factor "
+          << committed_factor << "; next target gravity " << target.gravity << ", settlement " << target.settlement
+          << " m): " << bad;
+  throw core::NonFiniteState(message.str());
+}
+
 IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target, int give_up_after) {
   IncrementLog log;
   log.target = target;
@@ -86,6 +97,7 @@ IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target,
   const double tolerance = setup.settings.newton_tolerance;
   const std::string& method = setup.settings.iteration;
   bool elastic = method == "elastic-stiffness";
+  check_committed_state(target);
   restart_from_committed();
   if (footing_active && target.settlement != committed_load.settlement && !footing_predictor(target))
     return log;  // singular tangent
@@ -287,6 +299,7 @@ LoadPathResult ElastoplasticSolver::Impl::follow_path(int n_increments,
       commit_iterate();
       committed_load = point.load;
       committed_factor = point.strength_factor;
+      if (setup.nan_injection.due(++committed_increments)) poison_committed_state();
       fraction = next;
       ++result.n_increments;
       // A cut-back is for the hard stretch only: after an easy increment

@@ -463,6 +463,14 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
     return true;
   }
 
+  std::string non_finite_committed_value() const override {
+    for (dealii::types::global_dof_index i = 0; i < committed_solution.size(); ++i)
+      if (!std::isfinite(committed_solution(i)))
+        return "displacement DoF " + std::to_string(i) + " = " + std::to_string(committed_solution(i)) + " m";
+    return "";
+  }
+  void poison_committed_state() override { committed_solution(committed_solution.size() / 2) = std::nan(""); }
+
   void commit_iterate() override {
     previous_committed_solution = committed_solution;
     committed_solution = solution;

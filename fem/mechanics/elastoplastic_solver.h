@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/non_finite_state.h"
 #include "core/checkpoint.h"
 #include "core/point.h"
 #include "core/pore_pressure_field.h"
@@ -95,6 +96,9 @@ struct ElastoplasticSetup {
   std::vector<core::Point> side_points;            // extra mesh vertices on the sides
   double body_force_scale = 1.0;                   // 0: weightless soil (footing factors N_c, N_q)
   std::vector<RefinementZone> refinements;         // applied in order after meshing
+  // Tests (--inject-nan): the committed displacement gets a NaN after this
+  // many converged increments (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 class ElastoplasticSolver {

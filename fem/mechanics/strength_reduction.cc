@@ -47,6 +47,7 @@ class TrialRunner {
     setup.water = &water;
     setup.water_unit_weight = study_case.water.unit_weight;
     setup.time = options.time;
+    setup.nan_injection = options.nan_injection;
     solver_ = std::make_unique<ElastoplasticSolver>(study_case.section, setup);
     section_ = &study_case.section;
   }
@@ -369,7 +370,7 @@ class FactorOfSafetySearch {
       state_.lowest_failing = get_trial(reader);
       state_.failure_field = reader.get_vector<FieldSample>();
       state_.last_stable_field = reader.get_vector<FieldSample>();
-      result_.trials.resize(reader.get<std::uint64_t>());
+      result_.trials.resize(reader.get_count(sizeof(double)));
       for (SrmTrial& trial : result_.trials) trial = get_trial(reader);
       runner_.read_state(reader);
       if (!reader.at_end()) throw core::CheckpointError("trailing data");

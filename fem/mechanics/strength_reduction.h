@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "core/case.h"
+#include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 #include "fem/mechanics/elastoplastic_solver.h"
 
@@ -103,6 +104,9 @@ struct SrmOptions {
   bool resume = false;
   // Tests: throw core::CheckpointInterrupted after writing this many checkpoints (0: never).
   int stop_after_checkpoints = 0;
+  // Tests (--inject-nan): a NaN in the committed state after this many
+  // converged increments (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 // Raised when no bracket is found within max_trials (exit status 1).

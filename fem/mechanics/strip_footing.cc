@@ -193,6 +193,7 @@ FootingResult run_strip_footing(const core::Case& study_case, const core::PorePr
   setup.water = &water;
   setup.water_unit_weight = study_case.water.unit_weight;
   setup.body_force_scale = settings.weightless ? 0.0 : 1.0;
+  setup.nan_injection = options.nan_injection;
   setup.footing = FootingBoundary{result.footing_x_min, result.footing_x_max, settings.rough, result.surcharge};
   // Refinement: the footing's neighbourhood, then ever closer to the edges
   // (the pressure under a rigid footing is singular there).

@@ -27,6 +27,7 @@
 
 #include "core/bearing_capacity.h"
 #include "core/case.h"
+#include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 
 namespace slopelab::fem {
@@ -97,6 +98,9 @@ struct FootingOptions {
   // Tests: throw core::CheckpointInterrupted after writing this many checkpoints
   // (0: never), as a run killed right after a checkpoint would stop.
   int stop_after_checkpoints = 0;
+  // Tests (--inject-nan): a NaN in the committed state after this many
+  // converged increments (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 // The case's [footing] (with [footing.fem]) on its section with `water`.

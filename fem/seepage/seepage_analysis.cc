@@ -100,8 +100,18 @@ SeepageAnalysisResult run(Solver& solver, const core::Case& study_case, const Se
   const bool prints = options.progress && is_output_rank();
   const auto store = [&](double time) {
     if (!result.output_times.empty() && !(time > result.output_times.back())) return;
+    std::vector<double> heads = cell_values_of(solver);
+    if (options.nan_injection.due(static_cast<long>(result.output_times.size()))) heads[heads.size() / 2] = std::nan("");
+    // A NaN or an infinity is never stored, written or handed to the
+    // stability analyses as pore pressure.
+    const auto bad = std::find_if(heads.begin(), heads.end(), [](double h) { return !std::isfinite(h); });
+    if (bad != heads.end())
+      throw core::NonFiniteState("seepage state not finite at t = " + std::to_string(time) + " s (after " +
+                                 std::to_string(solver.balance().size()) + " time steps): pressure head " +
+                                 std::to_string(*bad) + " m at node " + std::to_string(bad - heads.begin()) +
+                                 " of " + std::to_string(heads.size()) + " (lexicographic order of the grid)");
     result.output_times.push_back(time);
-    result.field->add_snapshot(time, cell_values_of(solver));
+    result.field->add_snapshot(time, std::move(heads));
     std::vector<double> probe_heads;
     for (const auto& [x, y] : solver.problem().settings.probes)
       probe_heads.push_back(result.field->pressure_head(core::Point{x, y}, time));

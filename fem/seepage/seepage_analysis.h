@@ -3,6 +3,7 @@
 // → a RichardsProblem (one soil-water model per material), the run (steady
 // or transient), the stored fields as a PorePressureField and the VTU
 // series. No deal.II types here, so app/ and coupling/ can use it.
+#include "core/non_finite_state.h"
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -29,6 +30,9 @@ struct SeepageRunOptions {
   // is used whenever the program runs on more than one MPI rank
   // (`mpirun -np N`); this asks for it on one rank too.
   bool distributed = false;
+  // Tests (--inject-nan): the field stored at the output time of this index
+  // gets a NaN (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 struct SeepageAnalysisResult {

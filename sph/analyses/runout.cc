@@ -324,6 +324,7 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
   // settings (the same model the SPH strength reduction builds); the
   // initial state settles under the water of t = 0.
   SlopeModel model = build_slope_model(study_case);
+  model.settings.nan_injection = options.nan_injection;
   SphSolver<2> solver(std::move(model.soil), std::move(model.boundary), model.settings, std::move(loading_models));
   if (options.pore_pressure)
     solver.set_pore_pressure(core::TimeMappedPorePressure::frozen(options.pore_pressure, 0.0));

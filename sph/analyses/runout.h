@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/case.h"
+#include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 #include "sph/analyses/gravity_loading.h"
 
@@ -58,6 +59,8 @@ struct RunoutOptions {
   // Tests: throw core::CheckpointInterrupted after writing this many checkpoints
   // (0: never), as a run killed right after a checkpoint would stop.
   int stop_after_checkpoints = 0;
+  // Tests (--inject-nan): a NaN in the state at this step (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 

@@ -130,8 +130,12 @@ void run_until_classified(SphSolver<2>& solver, const TrialStart& start, double 
     }
     trial.verdict = classifier.verdict();
     trial.reason = classifier.reason();
+  } catch (const core::NonFiniteState& fault) {
+    throw core::NonFiniteState("in the strength-reduction trial at F = " + std::to_string(factor) + ": " +
+                               fault.what());
   } catch (const NumericalFailure& failure) {
-    // The soil ran away faster than the run can follow: a failure.
+    // The soil ran away faster than the run can follow: a failure (a NaN
+    // or an infinity is a fault instead, core::NonFiniteState, above).
     trial.verdict = TrialClass::failed;
     trial.reason = std::string("numerical failure (counted as failed): ") + failure.what();
   }
@@ -379,10 +383,10 @@ void get_search(CheckpointReader& reader, SrmResult& result, TrialStart& start, 
   if (start.soil.size() != loading.n_soil() || start.boundary.size() != loading.n_boundary())
     throw core::CheckpointError("its particle counts are not this case's (another dx?)");
   bracket = reader.get<Bracket>();
-  result.trials.resize(reader.get<std::uint64_t>());
+  result.trials.resize(reader.get_count(sizeof(double)));
   for (SrmTrial& trial : result.trials) trial = get_trial(reader);
   result.failure_field = get_field(reader);
-  result.warnings.resize(reader.get<std::uint64_t>());
+  result.warnings.resize(reader.get_count(sizeof(std::uint64_t)));
   for (std::string& warning : result.warnings) warning = reader.get_string();
   AnalysisCheckpoint::expect_end(reader);
 }
@@ -568,6 +572,7 @@ SrmResult run_strength_reduction(const core::Case& study_case,
   };
   if (resuming) resume_search(checkpoint, loading, options, result, start, bracket);
   else equilibrate(loading, study_case, loading_start, result, start);
+  model.settings.nan_injection = options.nan_injection;  // the trials', not the loading's
   complete_trial_start(start, study_case, model.settings, result, ranks);
   choose_monitored_points(study_case.section, face, sph_config.dx, start, result);
 

@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "core/case.h"
+#include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 #include "sph/analyses/gravity_loading.h"
 #include "sph/numerics/particles.h"
@@ -121,6 +122,9 @@ struct SrmOptions {
   // > 0: throw core::CheckpointInterrupted after writing this many checkpoints (tests:
   // a killed search).
   int stop_after_checkpoints = 0;
+  // Tests (--inject-nan): a NaN in each trial's state at this step of the
+  // trial (core/non_finite_state.h): it ends the search, it is not a failed trial.
+  core::NanInjection nan_injection;
 };
 
 

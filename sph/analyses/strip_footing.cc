@@ -415,6 +415,7 @@ SphFootingResult run_sph_strip_footing(const core::Case& study_case,
   const double scale = settings.sph.stiffness_scale;
   SlopeModel model = build_slope_model(run_case);
   adapt_solver_settings(model.settings, run_case, water);
+  model.settings.nan_injection = options.nan_injection;
   SphFootingResult result;
   const FootingPlacement placement = place_footing(run_case, model.soil, config.dx, model.settings.smoothing_length);
   describe_set_up(result, placement, model.settings, config.dx, scale);

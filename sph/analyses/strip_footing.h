@@ -26,6 +26,7 @@
 
 #include "core/bearing_capacity.h"
 #include "core/case.h"
+#include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 #include "sph/analyses/gravity_loading.h"
 
@@ -93,6 +94,8 @@ struct SphFootingOptions {
   // Tests: throw core::CheckpointInterrupted after writing this many checkpoints
   // (0: never), as a run killed right after a checkpoint would stop.
   int stop_after_checkpoints = 0;
+  // Tests (--inject-nan): a NaN in the state at this step (core/non_finite_state.h).
+  core::NanInjection nan_injection;
 };
 
 

@@ -689,13 +689,14 @@ void SphSolver<dim>::update_stress_and_drift() {
 template <int dim>
 void SphSolver<dim>::check_state() const {
   const double max_speed_squared = settings_.max_speed * settings_.max_speed;
+  auto non_finite = [&](std::size_t i) {
+    return !particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
+           !particles_.stress[i].allFinite() || !std::isfinite(particles_.density[i]);
+  };
   auto in_trouble = [&](std::size_t i) {
+    if (non_finite(i)) return "not finite";
     const Vector<dim>& x = particles_.position[i];
-    const Vector<dim>& v = particles_.velocity[i];
-    if (!x.allFinite() || !v.allFinite() || !particles_.stress[i].allFinite() ||
-        !std::isfinite(particles_.density[i]))
-      return "not finite";
-    if (v.squaredNorm() > max_speed_squared) return "faster than the bound";
+    if (particles_.velocity[i].squaredNorm() > max_speed_squared) return "faster than the bound";
     for (int d = 0; d < dim; ++d)
       if (x[d] < settings_.domain_lower[d] || x[d] > settings_.domain_upper[d]) return "left the domain";
     return static_cast<const char*>(nullptr);
@@ -705,22 +706,28 @@ void SphSolver<dim>::check_state() const {
   for (long k = 0; k < static_cast<long>(n_soil_); ++k)
     if (in_trouble(static_cast<std::size_t>(k))) any = true;
   if (!any) return;
+  bool any_non_finite = false;
+  for (std::size_t i = 0; i < n_soil_ && !any_non_finite; ++i) any_non_finite = non_finite(i);
   std::ostringstream message;
-  message << "SPH run stopped at t = " << time_ << " s (step " << steps_ << ", dt = " << time_step_
-          << " s):";
+  message << (any_non_finite ? "SPH state not finite at t = " : "SPH run stopped at t = ") << time_ << " s (step "
+          << steps_ << ", dt = " << time_step_ << " s):";
   std::size_t n_bad = 0;
   for (std::size_t i = 0; i < n_soil_; ++i) {
     const char* what = in_trouble(i);
-    if (!what) continue;
+    if (!what || (any_non_finite && !non_finite(i))) continue;
     if (++n_bad <= 5) {
       message << "\n  particle " << particles_.id[i] << " " << what << ": position (";
       for (int d = 0; d < dim; ++d) message << (d ? ", " : "") << particles_.position[i][d];
       message << ") m, velocity (";
       for (int d = 0; d < dim; ++d) message << (d ? ", " : "") << particles_.velocity[i][d];
       message << ") m/s";
+      if (non_finite(i))
+        message << ", stress " << (particles_.stress[i].allFinite() ? "finite" : "not finite") << ", density "
+                << particles_.density[i] << " kg/m3";
     }
   }
   if (n_bad > 5) message << "\n  ... and " << n_bad - 5 << " more particles";
+  if (any_non_finite) throw core::NonFiniteState(message.str());
   message << "\n  (speed bound " << settings_.max_speed
           << " m/s; a smaller cfl or a larger sound_speed may help)";
   throw NumericalFailure(message.str());
@@ -760,6 +767,7 @@ void SphSolver<dim>::step() {
   update_stress_and_drift();
   time_ += time_step_;
   ++steps_;
+  if (settings_.nan_injection.due(steps_)) particles_.stress[n_soil_ / 2](0, 0) = std::nan("");
   check_state();
 }
 

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/case_schema.h"
+#include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 #include "core/units.h"
 #include "sph/numerics/artificial_stress_factor.h"
@@ -85,10 +86,15 @@ struct SolverSettings {
   // The domain: a soil particle outside it stops the run.
   Vector<dim> domain_lower = Vector<dim>::Zero();
   Vector<dim> domain_upper = Vector<dim>::Zero();
+  // Tests only: a soil particle's stress becomes NaN at this step.
+  core::NanInjection nan_injection;
 };
 
-// Numerical trouble (NaN, runaway velocity, a particle leaving the domain):
-// the message names the particles (id, position, velocity) and the time.
+// The soil running away faster than the run can follow (a speed above the
+// bound, a particle leaving the domain): the message names the particles
+// (id, position, velocity) and the time. A NaN or an infinity in the state
+// is core::NonFiniteState instead, with the same message: a fault, never a
+// failed trial.
 class NumericalFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -153,7 +153,8 @@ void SnapshotWriter::put_series(core::CheckpointWriter& writer, const SnapshotWr
 }
 
 void SnapshotWriter::get_series(core::CheckpointReader& reader, SnapshotWriter* snapshots) {
-  std::vector<Entry> entries(reader.get<std::uint64_t>());
+  // Each entry: a string's length, a time and a particle count.
+  std::vector<Entry> entries(reader.get_count(3 * sizeof(std::uint64_t)));
   for (Entry& entry : entries) {
     entry.file = reader.get_string();
     entry.time = reader.get<double>();
