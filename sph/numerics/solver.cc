@@ -767,7 +767,7 @@ void SphSolver<dim>::step() {
   update_stress_and_drift();
   time_ += time_step_;
   ++steps_;
-  if (settings_.nan_injection.due(steps_)) particles_.stress[n_soil_ / 2](0, 0) = std::nan("");
+  if (settings_.nan_injection.due(steps_) && n_soil_ > 0) particles_.stress[n_soil_ / 2](0, 0) = std::nan("");
   check_state();
 }
 

@@ -46,24 +46,8 @@ void expect_caught_and_marked(const std::string& name, const Injected& injected)
 
 TEST(InjectedNan, SphRunoutStopsWithTheParticleAndTheTime) {
   const fs::path path = fresh_folder("nan_runout_case") / "case.toml";
-  std::ofstream(path) << R"(title = "column"
-[[materials]]
-name = "sand"
-unit_weight = 20.0
-cohesion = 0.0
-friction_angle = 25.0
-youngs_modulus = 1000.0
-poisson_ratio = 0.3
-[geometry]
-surface = [[0.0, 0.1], [0.2, 0.1], [0.2001, 0.001], [0.5, 0.001]]
-base = 0.0
-[[geometry.layers]]
-material = "sand"
-[sph]
-dx = 0.02
-end_time = 1.0
-checkpoint_interval = 0.05
-)";
+  std::ofstream(path) << read_text(source_dir + "/tests/cases/small-column.toml")
+                      << "[sph]\ndx = 0.02\nend_time = 1.0\ncheckpoint_interval = 0.05\n";
   expect_caught_and_marked("nan_runout", {"runout " + path.string(), 3000, "SPH state not finite at t = 0.325"});
 }
 

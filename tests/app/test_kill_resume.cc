@@ -126,24 +126,8 @@ fs::path case_with(const std::string& file, const std::string& after, const std:
 }  // namespace
 
 TEST(KillAndResume, Runout) {
-  const std::string column = R"(title = "a = 1 column, 200 particles"
-[[materials]]
-name = "sand"
-unit_weight = 20.0
-cohesion = 0.0
-friction_angle = 25.0
-youngs_modulus = 1000.0
-poisson_ratio = 0.3
-[geometry]
-surface = [[0.0, 0.1], [0.2, 0.1], [0.2001, 0.001], [0.5, 0.001]]
-base = 0.0
-[[geometry.layers]]
-material = "sand"
-[sph]
-dx = 0.01
-end_time = 1.0
-checkpoint_interval = 0.05
-)";
+  const std::string column = read_text(source_dir + "/tests/cases/small-column.toml") +
+                             "[sph]\ndx = 0.01\nend_time = 1.0\ncheckpoint_interval = 0.05\n";
   const fs::path path = fresh_folder("kill_runout_case") / "case.toml";
   std::ofstream(path) << column;
   expect_kills_resume_to_the_same_results(

@@ -8,12 +8,14 @@
 //    theirs — as if the checksum had matched: a file written by a faulty
 //    build must still be refused with a CheckpointError, never read out of
 //    bounds or allocate what the data cannot hold.
-// The state is read into the solver of a 50-particle column.
+// The state is read into the solver of the tests' 50-particle column.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/case.h"
@@ -29,29 +31,17 @@ namespace {
 
 using namespace slopelab;
 
-const char* column_case = R"(title = "checkpoint fuzzing column"
-[[materials]]
-name = "sand"
-unit_weight = 20.0
-cohesion = 0.0
-friction_angle = 25.0
-youngs_modulus = 1000.0
-poisson_ratio = 0.3
-
-[geometry]
-surface = [[0.0, 0.1], [0.2, 0.1], [0.2001, 0.001], [0.5, 0.001]]
-base = 0.0
-[[geometry.layers]]
-material = "sand"
-
-[sph]
-dx = 0.02
-end_time = 1.0
-)";
+// The small column of the tests (tests/cases/small-column.toml) at dx = 0.02.
+std::string column_case() {
+  std::ifstream in(std::string(SLOPELAB_SOURCE_DIR) + "/tests/cases/small-column.toml");
+  std::stringstream text;
+  text << in.rdbuf() << "[sph]\ndx = 0.02\nend_time = 1.0\n";
+  return text.str();
+}
 
 sph::SphSolver<2>& column_solver() {
   static std::unique_ptr<sph::SphSolver<2>> solver = [] {
-    const core::Case study_case = core::read_case_text(column_case, "column.toml");
+    const core::Case study_case = core::read_case_text(column_case(), "small-column.toml");
     sph::SlopeModel model = sph::build_slope_model(study_case);
     return std::make_unique<sph::SphSolver<2>>(std::move(model.soil), std::move(model.boundary), model.settings,
                                                 sph::make_loading_models(study_case, 1.0));

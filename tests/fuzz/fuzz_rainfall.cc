@@ -1,7 +1,7 @@
 // Fuzzing harness: the rainfall of a seepage case. The bytes are the body
-// of the [rainfall] table (hyetograph, interpolation, anything else) of an
-// otherwise valid transient seepage case with a rainfall boundary. The
-// reader must accept it or throw core::CaseError; an accepted hyetograph
+// of the [rainfall] table (hyetograph, interpolation, anything else) of the
+// reduced rain example (examples/rain-slope-quick.toml) without the tables
+// after it. The reader must accept it or throw core::CaseError; an accepted hyetograph
 // must hold what docs/case-file.md promises: times strictly increasing,
 // intensities finite and >= 0, and so every intensity the solver asks for
 // finite and >= 0.
@@ -10,50 +10,25 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "core/case.h"
 
 namespace {
 
-const char* base_case = R"(title = "fuzzed rainfall"
-[[materials]]
-name = "silty residual soil"
-unit_weight = 21.0
-cohesion = 20.6
-friction_angle = 20.0
-hydraulic_conductivity = 3.0e-5
-van_genuchten = { alpha = 0.5, n = 1.6, theta_r = 0.05, theta_s = 0.45 }
-
-[geometry]
-surface = [[0.0, 30.0], [24.0, 30.0], [54.0, 10.0], [90.0, 10.0]]
-base = 0.0
-[[geometry.layers]]
-material = "silty residual soil"
-
-[water]
-source = "seepage"
-
-[seepage]
-mesh_size = 4.0
-end_time = 172800.0
-initial = "steady"
-output_interval = 14400.0
-initial_step = 60.0
-max_step = 3600.0
-
-[[seepage.boundaries]]
-part = "left"
-y = [0.0, 22.0]
-type = "head"
-head = 22.0
-
-[[seepage.boundaries]]
-part = "surface"
-type = "rainfall"
-
-[rainfall]
-)";
+// The reduced rain example up to its [rainfall] table: a transient seepage
+// case with a rainfall boundary on the whole ground surface.
+std::string base_case() {
+  std::ifstream in(std::string(SLOPELAB_SOURCE_DIR) + "/examples/rain-slope-quick.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string example = text.str();
+  const auto rainfall = example.find("\n[rainfall]\n");
+  if (rainfall == std::string::npos) std::abort();
+  return example.substr(0, rainfall) + "\n[rainfall]\n";
+}
 
 void check(bool condition, const char* what) {
   if (!condition) {
@@ -65,7 +40,8 @@ void check(bool condition, const char* what) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string text = std::string(base_case) + std::string(reinterpret_cast<const char*>(data), size);
+  static const std::string base = base_case();
+  const std::string text = base + std::string(reinterpret_cast<const char*>(data), size);
   try {
     const slopelab::core::Case study_case = slopelab::core::read_case_text(text, "fuzz.toml");
     if (!study_case.rainfall) return 0;  // the bytes opened another table and left [rainfall] empty
