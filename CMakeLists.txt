@@ -45,7 +45,6 @@ if(SLOPELAB_BUILD_FUZZERS)
     message(FATAL_ERROR "SLOPELAB_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizers/ubsan-ignore.txt
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()

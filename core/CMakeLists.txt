@@ -34,3 +34,13 @@ target_link_libraries(slopelab_core
 # cdf(1) = 0.826 instead of 0.841, quantile(0.1) = -4e83), so the file that
 # uses it is compiled with the default rounding assumptions.
 set_source_files_properties(random_variable.cc PROPERTIES COMPILE_OPTIONS -fno-rounding-math)
+
+# CGAL's arrangements keep their faces, halfedges and vertices in
+# CGAL::In_place_list and hand them out by casting a base-class node to the
+# derived type through an iterator; UndefinedBehaviorSanitizer's vptr check
+# reports that on every polygon operation (CGAL/Arrangement_2/
+# Arrangement_2_iterators.h:458). It is CGAL's design, so the check is off
+# for the files that use CGAL (and stays on everywhere else).
+if(SLOPELAB_SANITIZE MATCHES "undefined" OR SLOPELAB_BUILD_FUZZERS)
+  set_property(SOURCE section_polygons.cc APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()

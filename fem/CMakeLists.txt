@@ -46,3 +46,13 @@ target_sources(slopelab_fem PRIVATE
   mechanics/footing_output.cc
 )
 set_source_files_properties(mechanics/slip_line.cc mechanics/strip_footing.cc PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+
+# CGAL's arrangements keep their faces, halfedges and vertices in
+# CGAL::In_place_list and hand them out by casting a base-class node to the
+# derived type through an iterator; UndefinedBehaviorSanitizer's vptr check
+# reports that on every polygon operation (CGAL/Arrangement_2/
+# Arrangement_2_iterators.h:458). It is CGAL's design, so the check is off
+# for the files that use CGAL (and stays on everywhere else).
+if(SLOPELAB_SANITIZE MATCHES "undefined" OR SLOPELAB_BUILD_FUZZERS)
+  set_property(SOURCE mesh/section_triangulation.cc APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
