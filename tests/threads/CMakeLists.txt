@@ -22,7 +22,8 @@ slopelab_thread_test(test_sph_threads slopelab_sph "-RunoutCommand.*:RunoutVisco
                      ${sph_tests})
 set_source_files_properties(${tests_dir}/sph/test_snapshot_writer.cc PROPERTIES
                             INCLUDE_DIRECTORIES "${SLOPELAB_HDF5_INCLUDE_DIR}")
-target_link_libraries(test_sph_threads PRIVATE ${SLOPELAB_HDF5_LIBRARY} MPI::MPI_CXX)
+# The SPH strength reduction's tests compare with this project's Bishop.
+target_link_libraries(test_sph_threads PRIVATE slopelab_lem ${SLOPELAB_HDF5_LIBRARY} MPI::MPI_CXX)
 slopelab_thread_test(test_lem_threads slopelab_lem "*"
                      ${tests_dir}/lem/test_methods.cc ${tests_dir}/lem/test_slices.cc
                      ${tests_dir}/lem/test_noncircular.cc ${tests_dir}/lem/test_probabilistic_lem.cc)
