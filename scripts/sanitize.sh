@@ -22,6 +22,9 @@ case "$kind" in
     export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
     export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    # Open MPI unloads its components at MPI_Finalize, after which their
+    # allocations have no module name to suppress them by; keep them loaded.
+    export OMPI_MCA_mca_component_disable_dlclose=1
     ctest --test-dir build-asan --output-on-failure -j "$jobs" --timeout 1800 "$@"
     ;;
   thread)
