@@ -31,8 +31,7 @@ MemoryEstimate sph_memory_estimate(const Case& study_case) {
   const Section& section = study_case.section;
   const double width = section.x_max() - section.x_min();
   double top = section.base();
-  for (const LayerPolygon& polygon : section.polygons())
-    for (const Point& vertex : polygon.vertices) top = std::max(top, vertex.y);
+  for (const Point& vertex : section.surface().vertices()) top = std::max(top, vertex.y);
   const double height = top - section.base();
   const double dx = sph.dx;
   const double soil = section_area(section) / (dx * dx);
@@ -71,15 +70,12 @@ std::vector<MemoryEstimate> memory_estimates(const Case& study_case, const std::
   const bool study = command == "study" && study_case.study;
   const bool sph = study_case.sph && (command == "runout" || solver == "sph" || study);
   if (sph) estimates.push_back(sph_memory_estimate(study_case));
-  if (solver == "fem" && command == "srm" && study_case.srm)
+  if (study_case.srm && ((solver == "fem" && command == "srm") || study))
     estimates.push_back(fe_mechanics_memory_estimate(study_case, study_case.srm->fem, study_case.srm->source_line,
                                                      "srm.fem"));
   if (solver == "fem" && command == "footing" && study_case.footing)
     estimates.push_back(fe_mechanics_memory_estimate(study_case, study_case.footing->fem,
                                                      study_case.footing->source_line, "footing.fem"));
-  if (study && study_case.srm)
-    estimates.push_back(fe_mechanics_memory_estimate(study_case, study_case.srm->fem, study_case.srm->source_line,
-                                                     "srm.fem"));
   const bool seepage_water = study_case.water.source == WaterSettings::Source::seepage;
   if (study_case.seepage && (command == "seepage" || study || seepage_water))
     estimates.push_back(fe_seepage_memory_estimate(study_case));
