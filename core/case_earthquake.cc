@@ -111,6 +111,15 @@ std::vector<KeySpec> earthquake_schema_keys() {
       range(key("seismic.yield_coefficient", K::number, "A yield coefficient k_y known from elsewhere (a back-analysis, a published value): the sliding block uses it, and no limit-equilibrium search runs (the result's method is \"given\"). Needs [earthquake]."), 0.0, false, 5.0, true),
       choices(fallback_text(key("seismic.polarity", K::string, "Which sign of the record drives the sliding block: as-recorded, reversed, or both (each integrated; the larger displacement governs)."), "\"both\""),
               {"as-recorded", "reversed", "both"}),
+      unit(fallback(range(key("seismic.sph_after_time", K::number, "SPH shaking table: simulated time after the motion ends, for the soil to come to rest."), 0.0, true, 100.0, true), 1.0), "s"),
+      unit(fallback(range(key("seismic.failure_interval", K::number, "SPH shaking table: the successive failure surfaces are the plastic shear strain gained in consecutive intervals of this length."), 0.0, false, 1000.0, true), 1.0), "s"),
+      fallback(range(key("seismic.failure_strain", K::number, "SPH shaking table: a particle is in an interval's failure band when its accumulated plastic shear strain grew by at least this within the interval."), 0.0, false, 10.0, true), 0.02),
+      key("seismic.sensors", K::table_array, "SPH shaking table: displacement sensors (the lasers of a shaking-table test), one table each; each follows the soil particle nearest to its point at the start and reports its displacement relative to the table."),
+      required(key("seismic.sensors.name", K::string, "Name of the sensor (a column of sensors.csv).")),
+      required(unit(key("seismic.sensors.x", K::number, "x of the sensor's point, in the soil or on its surface."), "m")),
+      required(unit(key("seismic.sensors.y", K::number, "Elevation of the sensor's point."), "m")),
+      choices(fallback_text(key("seismic.sensors.direction", K::string, "Which displacement it measures: horizontal (positive towards +x) or vertical (positive upwards)."), "\"horizontal\""),
+              {"horizontal", "vertical"}),
   };
 }
 
@@ -171,6 +180,25 @@ std::optional<SeismicSettings> read_seismic(const TableReader& top) {
   settings.yield_tolerance = table->number("yield_tolerance").value_or(settings.yield_tolerance);
   settings.max_coefficient = table->number("max_coefficient").value_or(settings.max_coefficient);
   settings.polarity = table->string("polarity").value_or(settings.polarity);
+  settings.source_line = table->line();
+  settings.sph_after_time = table->number("sph_after_time").value_or(settings.sph_after_time);
+  settings.failure_interval = table->number("failure_interval").value_or(settings.failure_interval);
+  settings.failure_strain = table->number("failure_strain").value_or(settings.failure_strain);
+  for (const TableReader& sensor_table : table->table_array("sensors")) {
+    SeismicSettings::Sensor sensor;
+    sensor.source_line = sensor_table.line();
+    const auto name = sensor_table.string("name");
+    const auto x = sensor_table.number("x"), y = sensor_table.number("y");
+    if (!name || !x || !y) continue;
+    for (const SeismicSettings::Sensor& earlier : settings.sensors)
+      if (earlier.name == *name)
+        sensor_table.error("name", "sensor '" + *name + "' is named twice (expected a different name per sensor)");
+    sensor.name = *name;
+    sensor.x = *x;
+    sensor.y = *y;
+    sensor.direction = sensor_table.string("direction").value_or(sensor.direction);
+    settings.sensors.push_back(sensor);
+  }
   if (table->has("yield_coefficient")) {
     settings.yield_coefficient = table->number("yield_coefficient");
     if (!top.has("earthquake"))

@@ -42,6 +42,21 @@ TableMotion integrate_table_motion(const std::vector<double>& time, const std::v
   return motion;
 }
 
+TableState table_state_at(const TableMotion& motion, double t) {
+  const std::vector<double>& time = motion.time;
+  if (time.empty() || t < time.front()) return {};
+  if (t >= time.back()) {
+    const double since_end = t - time.back();
+    return {0.0, motion.velocity.back(), motion.displacement.back() + motion.velocity.back() * since_end};
+  }
+  // The interval [t_k, t_{k+1}) holding t (after a jump: the later sample).
+  const std::size_t k = static_cast<std::size_t>(std::upper_bound(time.begin(), time.end(), t) - time.begin()) - 1;
+  const double tau = t - time[k], h = time[k + 1] - time[k];
+  const double a0 = motion.acceleration[k], slope = (motion.acceleration[k + 1] - a0) / h;
+  return {a0 + slope * tau, motion.velocity[k] + a0 * tau + 0.5 * slope * tau * tau,
+          motion.displacement[k] + motion.velocity[k] * tau + 0.5 * a0 * tau * tau + slope * tau * tau * tau / 6.0};
+}
+
 void scale_motion(GroundMotion& motion, double factor) {
   for (double& a : motion.horizontal) a *= factor;
   for (double& a : motion.vertical) a *= factor;

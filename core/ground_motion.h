@@ -48,6 +48,17 @@ double peak_magnitude(const std::vector<double>& values);
 
 TableMotion integrate_table_motion(const std::vector<double>& time, const std::vector<double>& acceleration);
 
+// The table at time t (s, on the motion's clock), exactly as integrated:
+// the acceleration linear between samples, so the velocity quadratic and
+// the displacement cubic; at rest where it started before the first sample;
+// after the last one moving on with its final velocity (zero after a
+// baseline correction). At a jump (two samples at one time) the state just
+// after it.
+struct TableState {
+  double acceleration = 0.0, velocity = 0.0, displacement = 0.0;  // m/s², m/s, m
+};
+TableState table_state_at(const TableMotion& motion, double t);
+
 // Multiplies both components by `factor`.
 void scale_motion(GroundMotion& motion, double factor);
 

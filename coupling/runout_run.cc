@@ -10,10 +10,7 @@ namespace slopelab::coupling {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Simulated time, steps/s, ETA and kinetic energy on one terminal line.
-void print_progress(const sph::RunoutProgress& p) {
+void print_sph_progress(const sph::RunoutProgress& p) {
   const double remaining =
       p.steps_per_second > 0.0 && p.time > 0.0 ? (p.end_time - p.time) / p.time * p.steps / p.steps_per_second : 0.0;
   std::cerr << "\r  " << p.phase << ": t = " << std::fixed << std::setprecision(3) << p.time << " / " << p.end_time
@@ -21,8 +18,6 @@ void print_progress(const sph::RunoutProgress& p) {
             << " s, E_k = " << std::scientific << std::setprecision(2) << p.kinetic_energy << " J/m   "
             << std::defaultfloat << std::flush;
 }
-
-}  // namespace
 
 RunoutRun run_runout(const core::Case& study_case, const WaterField& water, const fs::path& folder,
                      const RunSettings& run) {
@@ -37,7 +32,7 @@ RunoutRun run_runout(const core::Case& study_case, const WaterField& water, cons
   // effective stresses and the pore-pressure gradient force.
   run_options.pore_pressure = water.field_if_wet();
   const bool show_progress = run.progress && isatty(fileno(stderr));
-  if (show_progress) run_options.progress = print_progress;
+  if (show_progress) run_options.progress = print_sph_progress;
   RunoutRun outcome{sph::run_runout(study_case, run_options), {}};
   if (show_progress) std::cerr << "\n";
   outcome.summary = sph::write_runout_outputs(study_case, outcome.result, folder, !run.progress);

@@ -28,6 +28,10 @@ struct RunoutRun {
 RunoutRun run_runout(const core::Case& study_case, const WaterField& water, const std::filesystem::path& folder,
                      const RunSettings& run);
 
+// An SPH phase's progress (simulated time, steps/s, ETA, kinetic energy) on
+// one terminal line of stderr, rewritten in place.
+void print_sph_progress(const sph::RunoutProgress& progress);
+
 // The runout's files (sph/output/runout_output.h); a study writes them into its
 // runout/ folder.
 using sph::write_runout_outputs;

@@ -4,6 +4,13 @@
 #include "core/output.h"
 #include "core/section_json.h"
 #include "core/units.h"
+#include "coupling/runout_run.h"
+#include "sph/output/shaking_output.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
 
 namespace slopelab::coupling {
 
@@ -74,6 +81,20 @@ SeismicRun run_lem_seismic(const core::Case& study_case, const core::PorePressur
   summary["figure_drawn"] = core::draw_figure("plot_seismic.py", folder, quiet) == core::FigureStatus::drawn;
   run.summary = std::move(summary);
   return run;
+}
+
+ShakingRun run_sph_seismic(const core::Case& study_case, const fs::path& folder, const RunSettings& run) {
+  sph::ShakingOptions options;
+  options.snapshot_folder = folder / "snapshots";
+  if (run.checkpoint) options.checkpoint_file = folder / "checkpoint.bin";
+  options.resume = run.resume;
+  options.nan_injection = run.nan_injection;
+  const bool show_progress = run.progress && isatty(fileno(stderr));
+  if (show_progress) options.progress = print_sph_progress;
+  ShakingRun outcome{sph::run_shaking_table(study_case, options), {}};
+  if (show_progress) std::cerr << "\n";
+  outcome.summary = sph::write_shaking_outputs(study_case, outcome.result, folder, !run.progress);
+  return outcome;
 }
 
 }  // namespace slopelab::coupling

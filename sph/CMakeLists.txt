@@ -13,7 +13,9 @@ add_library(slopelab_sph
   numerics/particle_generation.cc
   analyses/rigid_footing.cc
   analyses/runout.cc
+  analyses/shaking_table.cc
   output/runout_output.cc
+  output/shaking_output.cc
   analyses/shear_band.cc
   analyses/slope_model.cc
   output/snapshot_writer.cc

@@ -78,37 +78,6 @@ void describe_set_up(RunoutResult& result, const SphSolver<2>& solver, const cor
   result.sound_speed = solver.settings().sound_speed;
 }
 
-// One phase's progress lines (options.progress), about every half second.
-class PhaseProgress {
- public:
-  PhaseProgress(const RunoutOptions& options, const SphSolver<2>& solver, std::string phase, double end_time)
-      : options_(options), solver_(solver), phase_(std::move(phase)), end_time_(end_time),
-        first_step_(solver.steps()) {}
-  void when_due() {
-    if (pace_.due()) report();
-  }
-  void report() const {
-    if (!options_.progress) return;
-    RunoutProgress progress;
-    progress.phase = phase_;
-    progress.time = solver_.time();
-    progress.end_time = end_time_;
-    progress.steps = solver_.steps() - first_step_;
-    progress.steps_per_second = progress.steps / std::max(1e-9, seconds_since(start_));
-    progress.kinetic_energy = solver_.kinetic_energy();
-    options_.progress(progress);
-  }
-
- private:
-  const RunoutOptions& options_;
-  const SphSolver<2>& solver_;
-  std::string phase_;
-  double end_time_;
-  long first_step_;
-  Clock::time_point start_ = Clock::now();
-  ReportPace pace_;
-};
-
 // The runout proper: from rest with the runout's models and water, a step
 // at a time until at rest or end_time, with the history (and snapshots)
 // every output_interval and a checkpoint every checkpoint_interval. The
@@ -184,7 +153,7 @@ void RunoutPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> runout_m
 void RunoutPhase::run_until_at_rest() {
   run_start_ = Clock::now();
   first_step_ = solver_.steps();
-  PhaseProgress progress(options_, solver_, "runout", config_.end_time);
+  PhaseProgress progress(options_.progress, solver_, "runout", config_.end_time);
   while (solver_.time() < config_.end_time) {
     solver_.step();
     if (at_rest_after_step()) {
@@ -334,7 +303,7 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
   // that progress can be reported — unless a checkpoint is resumed.
   RunoutPhase runout(study_case, options, solver, result);
   if (!runout.resuming()) {
-    PhaseProgress progress(options, solver, "gravity loading", config.loading_max_time);
+    PhaseProgress progress(options.progress, solver, "gravity loading", config.loading_max_time);
     result.loading = establish_initial_state(solver, section, config, [&] { progress.when_due(); });
     require_at_rest(result.loading, config);
   }

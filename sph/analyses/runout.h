@@ -25,21 +25,13 @@
 #include "core/non_finite_state.h"
 #include "core/pore_pressure_field.h"
 #include "sph/analyses/gravity_loading.h"
+#include "sph/analyses/phase_progress.h"
 
 namespace slopelab::sph {
 
-struct RunoutProgress {
-  std::string phase;  // "gravity loading" | "runout"
-  double time = 0.0;  // s, simulated in this phase
-  double end_time = 0.0;
-  long steps = 0;
-  double steps_per_second = 0.0;
-  double kinetic_energy = 0.0;
-};
-
 struct RunoutOptions {
   // Called about every half second of wall time.
-  std::function<void(const RunoutProgress&)> progress;
+  ProgressCallback progress;
   // Where HDF5 + XDMF snapshots go (every output_interval); empty: none.
   std::filesystem::path snapshot_folder;
   // The checkpoint file, rewritten atomically every sph.checkpoint_interval

@@ -74,11 +74,13 @@ void SphSolver<dim>::restart_from_current_state() {
   steps_ = 0;
   wall_reflections_ = 0;
   footing_reflections_ = 0;
+  box_displacement_at_start_ = box_displacement_;
 }
 
 template <int dim>
 void SphSolver<dim>::attach_footing(RigidFooting<dim> footing) {
   if (footing_) throw std::logic_error("the SPH solver has a footing already");
+  if (box_motion_) throw std::logic_error("the SPH solver has a moving box: a footing is not combined with it");
   const Particles<dim>& footing_particles = footing.initial_particles();
   n_footing_ = footing_particles.size();
   const std::size_t begin = n_soil_ + n_boundary_;
@@ -92,6 +94,41 @@ void SphSolver<dim>::attach_footing(RigidFooting<dim> footing) {
 }
 
 template <int dim>
+void SphSolver<dim>::attach_moving_box(BoxDisplacement<dim> displacement) {
+  if (footing_) throw std::logic_error("the SPH solver has a footing: a moving box is not combined with it");
+  if (box_motion_) throw std::logic_error("the SPH solver has a moving box already");
+  box_motion_ = std::move(displacement);
+  box_wall_origin_.clear();
+  for (const RollerWall& wall : settings_.walls) box_wall_origin_.push_back(wall.position);
+  box_base_origin_ = settings_.base;
+  place_box(time_);
+  box_displacement_at_start_ = box_displacement_;
+}
+
+// The box at d(t): the boundary particles at their initial position + d,
+// the walls and the base moved alike. Its velocity is that of the step
+// ending at t, (d(t) − d(t − dt)) / dt, as the soil's v^n is (x^n = x^{n−1}
+// + dt v^n): a particle moving with the box stays exactly where the box
+// takes it. The acceleration (d(t + dt) − 2 d(t) + d(t − dt)) / dt² is the
+// one such a particle needs at t_n. All from t alone, so that a resumed run
+// places the box as the uninterrupted one did.
+template <int dim>
+void SphSolver<dim>::place_box(double time) {
+  const double dt = time_step_;
+  const Vector<dim> before = box_motion_(time - dt), now = box_motion_(time), after = box_motion_(time + dt);
+  box_displacement_ = now;
+  box_velocity_ = (now - before) / dt;
+  box_acceleration_ = (after - 2.0 * now + before) / (dt * dt);
+  for (std::size_t b = n_soil_; b < n_soil_ + n_boundary_; ++b) {
+    particles_.position[b] = particles_.initial_position[b] + now;
+    particles_.velocity[b] = box_velocity_;
+  }
+  for (std::size_t w = 0; w < settings_.walls.size(); ++w)
+    settings_.walls[w].position = box_wall_origin_[w] + now[settings_.walls[w].axis];
+  settings_.base = box_base_origin_ + now[dim - 1];
+}
+
+template <int dim>
 void SphSolver<dim>::set_footing_velocity(const Vector<dim>& velocity) {
   if (!footing_) throw std::logic_error("the SPH solver has no footing");
   footing_->set_velocity(velocity);
@@ -101,8 +138,9 @@ void SphSolver<dim>::set_footing_velocity(const Vector<dim>& velocity) {
 // Ghost particles (Libersky et al. 1993, as Bui et al. 2008 use them for
 // free-roller walls): every soil particle within the kernel
 // support of a roller wall gets a mirror image across it, x_G = 2 x_w − x_R
-// on the wall's axis, v_G = P v_R + 2 (v_w·n) n (normal component reversed,
-// tangential kept; the walls are fixed, v_w = 0) and σ_G = P σ_R P with
+// on the wall's axis, v_G = P v_R + 2 (v_w·n) n (normal component reversed
+// relative to the wall, tangential kept; v_w = 0 unless the walls move with
+// a box) and σ_G = P σ_R P with
 // P = I − 2 n nᵀ: the components with one index along n change sign. In 2D
 // σ_xy flips, σ_xx, σ_yy are kept; in 3D the rule "every off-diagonal
 // component flips" sometimes printed would also flip σ_yz, which a mirror
@@ -129,7 +167,7 @@ void SphSolver<dim>::build_ghosts() {
       particles_.resize(g + 1);
       particles_.copy_from(particles_, i, g);
       particles_.position[g][wall.axis] = 2.0 * wall.position - particles_.position[i][wall.axis];
-      particles_.velocity[g][wall.axis] = -particles_.velocity[i][wall.axis];
+      particles_.velocity[g][wall.axis] = mirrored_normal_velocity(particles_.velocity[i][wall.axis], wall.axis);
       Tensor& sigma = particles_.stress[g];
       for (int k = 0; k < 3; ++k)
         if (k != wall.axis) {
@@ -188,8 +226,10 @@ struct SphSolver<dim>::PairConstants {
   double support_squared = 0.0;  // (2h)²
   double c = 0.0;                // c_ij = (c_i + c_j)/2 = c: one sound speed
   double alpha = 0.0, beta_pi = 0.0;
-  double gravity_normal = 0.0;   // g along −e_{dim−1}
-  double gravity_along_x = 0.0;  // g along +e_0 (a tilted frame)
+  // The body force per unit mass in the frame of the base (m/s²): gravity,
+  // turned in a tilted frame, minus the acceleration of a moving box. The
+  // boundary's stress extrapolation carries its gradient (boundary_partner).
+  Vector<dim> body_force = Vector<dim>::Zero();
   bool artificial_stress = false;
   bool with_water = false;
 };
@@ -238,8 +278,9 @@ typename SphSolver<dim>::PairConstants SphSolver<dim>::pair_constants() const {
   constants.c = settings_.sound_speed;
   constants.alpha = settings_.viscosity_alpha;
   constants.beta_pi = settings_.viscosity_beta;
-  constants.gravity_normal = settings_.gravity * std::cos(settings_.gravity_tilt);
-  constants.gravity_along_x = settings_.gravity * std::sin(settings_.gravity_tilt);
+  constants.body_force[dim - 1] = -settings_.gravity * std::cos(settings_.gravity_tilt);
+  constants.body_force[0] += settings_.gravity * std::sin(settings_.gravity_tilt);
+  if (box_motion_) constants.body_force -= box_acceleration_;
   constants.artificial_stress = settings_.stress_epsilon > 0.0;
   constants.with_water = settings_.pore_pressure != nullptr;
   return constants;
@@ -391,22 +432,26 @@ typename SphSolver<dim>::Partner SphSolver<dim>::footing_partner(const Vector<di
   partner.m = i.rho * footing.particle_volume();
   partner.pair_stress = *i.sigma + footing.boundary_stress(*i.sigma, i.footing_contact);
   // The weight gradient across the face, as for the base (boundary_partner).
-  partner.pair_stress(dim - 1, dim - 1) -= constants.gravity_normal * (i.x[dim - 1] - x_j[dim - 1]) / i.rho;
+  partner.pair_stress(dim - 1, dim - 1) += constants.body_force[dim - 1] * (i.x[dim - 1] - x_j[dim - 1]) / i.rho;
   partner.r = i.r;
   return partner;
 }
 
-// A fixed boundary particle below the base, with the velocity extrapolation
-// of Morris, Fox & Zhu (1997) for a wall at rest: v_B = (1 − β) v_A,
-// β = min(1.5, 1 + d_B / d_A), so v_A − v_B = β v_A and the soil velocity
-// extrapolates to zero at the wall. It takes the density and stress of the
-// soil particle it acts on (Bui et al. 2008) and keeps its volume.
+// A boundary particle below the base, with the velocity extrapolation of
+// Morris, Fox & Zhu (1997): v_B = v_w + (1 − β)(v_A − v_w), β = min(1.5,
+// 1 + d_B / d_A), so v_A − v_B = β (v_A − v_w) and the soil velocity
+// extrapolates to the wall's v_w at the wall (v_w = 0 at rest; the box's
+// velocity on a shaking table: GEOMATE seismic paper eq. 10-13). It takes the
+// density and stress of the soil particle it acts on (Bui et al. 2008) and
+// keeps its volume.
 template <int dim>
 typename SphSolver<dim>::Partner SphSolver<dim>::boundary_partner(std::size_t j, const Vector<dim>& x_j,
                                                                   const SoilSide& i,
                                                                   const PairConstants& constants) const {
   Partner partner;
-  partner.v = (1.0 - boundary_beta(x_j, i.wall_distance)) * i.v;
+  const double beta = boundary_beta(x_j, i.wall_distance);
+  partner.v = box_motion_ ? Vector<dim>(box_velocity_ + (1.0 - beta) * (i.v - box_velocity_))
+                          : Vector<dim>((1.0 - beta) * i.v);
   partner.rho = i.rho;
   partner.m = i.rho * boundary_volume_;
   // σ_B = σ_A (Bui et al. 2008) plus the weight of the soil between them on
@@ -417,23 +462,26 @@ typename SphSolver<dim>::Partner SphSolver<dim>::boundary_partner(std::size_t j,
   // without it).
   // With gravity tilted (an inclined base) the same extrapolation of the
   // traction on the base plane, ∂σ^{0v}/∂y = −ρ g_0, gives σ_B^{0v} =
-  // σ_A^{0v} + ρ_A g_0 (y_A − y_B). Without it the base supplies no
+  // σ_A^{0v} + ρ_A g_0 (y_A − y_B); on a shaking base g_0 is the body force
+  // of the base's frame, −a_0 of the box (the shear stress that accelerates
+  // the soil above with the base). Without it the base supplies no
   // shear-stress gradient, the bottom row feels about half of the gradient
   // that holds it, and a layer on a 20° incline with φ = 30° crept while its
   // bottom row slid at the layer's speed on a 25° one (test
   // SphSolver.BlockOnInclineHoldsAboveAndSlidesBelowFrictionAngle).
   partner.pair_stress = 2.0 * *i.sigma;
   const double depth_below = i.x[dim - 1] - x_j[dim - 1];
-  partner.pair_stress(dim - 1, dim - 1) -= constants.gravity_normal * depth_below / i.rho;
+  partner.pair_stress(dim - 1, dim - 1) += constants.body_force[dim - 1] * depth_below / i.rho;
   // In saturated soil the particles carry the effective stress, whose
   // gradient is the buoyant weight: σ'_B^{vv} = σ'_A^{vv} − ρ_A g
   // (y_A − y_B) + (u_B − u_A) (total stress extrapolated as above, minus the
   // pore pressure of each particle).
   if (constants.with_water) partner.pair_stress(dim - 1, dim - 1) += (particles_.pore_pressure[j] - i.u) / (i.rho * i.rho);
-  if (constants.gravity_along_x != 0.0) {
-    partner.pair_stress(0, dim - 1) += constants.gravity_along_x * depth_below / i.rho;
-    partner.pair_stress(dim - 1, 0) += constants.gravity_along_x * depth_below / i.rho;
-  }
+  for (int k = 0; k < dim - 1; ++k)
+    if (constants.body_force[k] != 0.0) {
+      partner.pair_stress(k, dim - 1) += constants.body_force[k] * depth_below / i.rho;
+      partner.pair_stress(dim - 1, k) += constants.body_force[k] * depth_below / i.rho;
+    }
   partner.r = i.r;
   return partner;
 }
@@ -498,7 +546,8 @@ typename SphSolver<dim>::NeighbourMotion SphSolver<dim>::neighbour_motion(std::s
       motion.m = i.rho * motion.volume;
       break;
     case NeighbourKind::boundary:
-      motion.relative_velocity = boundary_beta(x_j, i.wall_distance) * i.v;
+      motion.relative_velocity = box_motion_ ? Vector<dim>(boundary_beta(x_j, i.wall_distance) * (i.v - box_velocity_))
+                                             : Vector<dim>(boundary_beta(x_j, i.wall_distance) * i.v);
       motion.m = i.rho * boundary_volume_;
       motion.volume = boundary_volume_;
       break;
@@ -577,9 +626,10 @@ void SphSolver<dim>::update_pore_pressures() {
   const std::size_t n = ghost_begin();
 #pragma omp parallel for schedule(static) if (parallel_)
   for (long k = 0; k < static_cast<long>(n); ++k) {
-    const Vector<dim>& x = settings_.pore_pressure_at_initial_position
-                               ? particles_.initial_position[static_cast<std::size_t>(k)]
-                               : particles_.position[static_cast<std::size_t>(k)];
+    // The water moves with a shaking box: its field is in the box's frame.
+    const Vector<dim> x = settings_.pore_pressure_at_initial_position
+                              ? particles_.initial_position[static_cast<std::size_t>(k)]
+                              : Vector<dim>(particles_.position[static_cast<std::size_t>(k)] - box_displacement_);
     particles_.pore_pressure[static_cast<std::size_t>(k)] =
         field.pore_pressure(core::Point{x[0], x[dim - 1]}, time_);
   }
@@ -587,6 +637,7 @@ void SphSolver<dim>::update_pore_pressures() {
 
 template <int dim>
 void SphSolver<dim>::prepare_neighbours() {
+  if (box_motion_) place_box(time_);
   update_pore_pressures();
   build_ghosts();
   cells_.build(particles_.position, 2.0 * settings_.smoothing_length);
@@ -621,11 +672,14 @@ void SphSolver<dim>::kick() {
         if (v[d] != 0.0) a[d] -= damping * std::abs(a[d]) * (v[d] > 0.0 ? 1.0 : -1.0);
     v += dt * a;
   }
+  // A moving box: the walls' velocity over the coming step (the one the
+  // drift will use), which pass 2 sees.
+  if (box_motion_) box_velocity_ = (box_motion_(time_ + dt) - box_motion_(time_)) / dt;
   for (std::size_t g = 0; g < ghost_source_.size(); ++g) {
     const std::size_t ghost = ghost_begin() + g;
     const int axis = settings_.walls[ghost_wall_[g]].axis;
     particles_.velocity[ghost] = particles_.velocity[ghost_source_[g]];
-    particles_.velocity[ghost][axis] = -particles_.velocity[ghost][axis];
+    particles_.velocity[ghost][axis] = mirrored_normal_velocity(particles_.velocity[ghost][axis], axis);
   }
 }
 
@@ -647,6 +701,8 @@ void SphSolver<dim>::update_stress_and_drift() {
     for (std::size_t f = 0; f < n_footing_; ++f)
       particles_.position[n_soil_ + n_boundary_ + f] = start.position[f] + footing_->displacement();
   }
+  // The box likewise, to t_{n+1}.
+  if (box_motion_) place_box(time_ + dt);
   const RigidFooting<dim>* footing = footing_ ? &*footing_ : nullptr;
 #pragma omp parallel for schedule(static) if (parallel_) reduction(+ : reflections, footing_reflections)
   for (long k = 0; k < static_cast<long>(n_soil_); ++k) {
@@ -670,13 +726,13 @@ void SphSolver<dim>::update_stress_and_drift() {
     for (const RollerWall& wall : settings_.walls) {
       if ((x[wall.axis] - wall.position) * wall.outward > 0.0) {
         x[wall.axis] = 2.0 * wall.position - x[wall.axis];
-        v[wall.axis] = -v[wall.axis];
+        v[wall.axis] = mirrored_normal_velocity(v[wall.axis], wall.axis);
         ++reflections;
       }
     }
     if (x[dim - 1] < settings_.base) {
       x[dim - 1] = 2.0 * settings_.base - x[dim - 1];
-      v[dim - 1] = -v[dim - 1];
+      v[dim - 1] = mirrored_normal_velocity(v[dim - 1], dim - 1);
       ++reflections;
     }
     // Nor inside the footing (checked as the walls are).
@@ -693,10 +749,11 @@ void SphSolver<dim>::check_state() const {
     return !particles_.position[i].allFinite() || !particles_.velocity[i].allFinite() ||
            !particles_.stress[i].allFinite() || !std::isfinite(particles_.density[i]);
   };
+  // Speed and domain in the frame of the box (the domain moves with it).
   auto in_trouble = [&](std::size_t i) {
     if (non_finite(i)) return "not finite";
-    const Vector<dim>& x = particles_.position[i];
-    if (particles_.velocity[i].squaredNorm() > max_speed_squared) return "faster than the bound";
+    const Vector<dim> x = particles_.position[i] - box_displacement_;
+    if ((particles_.velocity[i] - box_velocity_).squaredNorm() > max_speed_squared) return "faster than the bound";
     for (int d = 0; d < dim; ++d)
       if (x[d] < settings_.domain_lower[d] || x[d] > settings_.domain_upper[d]) return "left the domain";
     return static_cast<const char*>(nullptr);
@@ -834,6 +891,7 @@ void SphSolver<dim>::read_state(CheckpointReader& reader) {
   wall_reflections_ = reader.get<std::int64_t>();
   local_damping_ = reader.get<double>();
   settings_.walls = reader.get_vector<RollerWall>();
+  if (box_motion_) place_box(time_);
   if (reader.get<std::uint64_t>() != n_footing_)
     throw CheckpointError("checkpoint of a footing with another particle count (not the same case or dx)");
   if (footing_) {
@@ -857,6 +915,11 @@ void SphSolver<dim>::read_state(CheckpointReader& reader) {
 template <int dim>
 double SphSolver<dim>::kinetic_energy() const {
   double energy = 0.0;
+  if (box_motion_) {
+    for (std::size_t i = 0; i < n_soil_; ++i)
+      energy += 0.5 * particles_.mass[i] * (particles_.velocity[i] - box_velocity_).squaredNorm();
+    return energy;
+  }
   for (std::size_t i = 0; i < n_soil_; ++i)
     energy += 0.5 * particles_.mass[i] * particles_.velocity[i].squaredNorm();
   return energy;
@@ -865,8 +928,9 @@ double SphSolver<dim>::kinetic_energy() const {
 template <int dim>
 double SphSolver<dim>::max_displacement() const {
   double largest = 0.0;
+  const Vector<dim> box_moved = box_displacement_ - box_displacement_at_start_;
   for (std::size_t i = 0; i < n_soil_; ++i)
-    largest = std::max(largest, (particles_.position[i] - particles_.initial_position[i]).norm());
+    largest = std::max(largest, (particles_.position[i] - particles_.initial_position[i] - box_moved).norm());
   return largest;
 }
 

@@ -12,11 +12,14 @@
 // extrapolation of Morris, Fox & Zhu (1997), ghost particles mirrored
 // across free-roller walls (Libersky et al. 1993, as Bui et al. 2008 use
 // them), and optionally a rigid footing moving with a prescribed velocity
-// (sph/analyses/rigid_footing.h).
+// (sph/analyses/rigid_footing.h). The base and the walls may move together
+// as one rigid box with a prescribed displacement (a shaking table,
+// attach_moving_box): the same boundaries, relative to the box's velocity.
 // Time integration: symplectic Euler / leapfrog (kick v^{n+1} = v^n +
 // dt a(σ^n), then σ^{n+1}, ρ^{n+1} from the rates of v^{n+1}, then drift
 // x^{n+1} = x^n + dt v^{n+1}), dt = C h / c.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -47,6 +50,12 @@ struct RollerWall {
   double position = 0.0;
   int outward = -1;
 };
+
+// The displacement of a moving box (the base, its boundary particles and
+// the roller walls as one rigid body: a shaking table) at time t of the run,
+// from where they were built; zero for t <= 0 (at rest before).
+template <int dim>
+using BoxDisplacement = std::function<Vector<dim>(double time)>;
 
 template <int dim>
 struct SolverSettings {
@@ -140,6 +149,19 @@ class SphSolver {
   std::size_t n_footing() const { return n_footing_; }
   std::size_t ghost_begin() const { return n_soil_ + n_boundary_ + n_footing_; }
 
+  // The base, its boundary particles and the roller walls move from now on
+  // as one rigid box with this displacement (SphSolver::time() is its
+  // clock). Its velocity over each step is the displacement's difference
+  // quotient, so that the box is where `displacement` says at every step
+  // (no drift); its acceleration is the second difference. Throws
+  // std::logic_error with a footing (they are not combined) or a second box.
+  void attach_moving_box(BoxDisplacement<dim> displacement);
+  bool has_moving_box() const { return static_cast<bool>(box_motion_); }
+  // The box at time(): displacement from where it was built, and its
+  // velocity over the last step (zero without a box).
+  const Vector<dim>& box_displacement() const { return box_displacement_; }
+  const Vector<dim>& box_velocity() const { return box_velocity_; }
+
   void step();
   // The whole state that the next steps depend on (soil and boundary
   // particles in their storage order, time, step count, reflections,
@@ -161,6 +183,8 @@ class SphSolver {
   Particles<dim>& particles() { return particles_; }
   const SolverSettings<dim>& settings() const { return settings_; }
 
+  // Both relative to the moving box when there is one (the soil's motion
+  // in the box; its rigid motion with the box is no deformation).
   double kinetic_energy() const;    // J (per metre in 2D)
   double max_displacement() const;  // m
   // Soil particles pushed back across a wall or the base by the position
@@ -215,6 +239,14 @@ class SphSolver {
   void deform_soil_particle(std::size_t i, const Kernel& kernel, double support_squared);
   void kick();
   void update_stress_and_drift();
+  // The box, its walls and base at d(time); its velocity over the step
+  // ending at `time` and its acceleration there.
+  void place_box(double time);
+  // The normal velocity of a mirror image across a wall (or the base) whose
+  // normal is `axis`: reversed relative to the box, 2 v_box − v (−v at rest).
+  double mirrored_normal_velocity(double normal_velocity, int axis) const {
+    return box_motion_ ? 2.0 * box_velocity_[axis] - normal_velocity : -normal_velocity;
+  }
   double wall_distance(const Vector<dim>& x) const;
   double boundary_beta(const Vector<dim>& boundary_position, double soil_wall_distance) const;
   void check_state() const;
@@ -240,6 +272,15 @@ class SphSolver {
   double time_step_ = 0.0;
   long steps_ = 0;
   long wall_reflections_ = 0;
+  // The moving box (none: box_motion_ empty): the walls' and the base's
+  // positions when it was attached, its state at the current time.
+  BoxDisplacement<dim> box_motion_;
+  std::vector<double> box_wall_origin_;
+  double box_base_origin_ = 0.0;
+  Vector<dim> box_displacement_ = Vector<dim>::Zero();
+  Vector<dim> box_velocity_ = Vector<dim>::Zero();
+  Vector<dim> box_acceleration_ = Vector<dim>::Zero();
+  Vector<dim> box_displacement_at_start_ = Vector<dim>::Zero();  // where displacements count from
 
   std::vector<double> density_rate_;
   std::vector<Matrix> velocity_gradient_;

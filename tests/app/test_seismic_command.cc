@@ -68,6 +68,54 @@ TEST(SeismicCommand, BadRecordIsAnInputErrorNamingItsLine) {
   EXPECT_FALSE(fs::exists(out / "results" / "summary.json"));
 }
 
+// The GEOMATE shaking-table benchmark, coarse (dx 4 cm) and shaken by a
+// short sine instead of its 14 s record.
+std::string coarse_shaking_case(const std::string& earthquake) {
+  std::string text = read_text(source_dir + "/benchmarks/shaking-table/geomate-masa-slope-psi0.toml");
+  text.replace(text.find("dx = 0.01"), 9, "dx = 0.04");
+  const std::size_t begin = text.find("[earthquake]"), end = text.find("[seismic]");
+  text.replace(begin, end - begin, earthquake);
+  return text;
+}
+
+TEST(SeismicCommand, SphShakingTableWritesItsResults) {
+  const fs::path out = fresh_folder("seismic_sph");
+  std::ofstream(out / "case.toml") << coarse_shaking_case(
+      "[earthquake]\nsine = { amplitude = 0.4, frequency = 5.0, cycles = 4, ramp_cycles = 1 }\n"
+      "baseline_correction = \"linear\"\n\n");
+  const auto run = run_slopelab("seismic " + (out / "case.toml").string() + " --solver sph -q -o " + out.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  for (const char* file : {"summary.json", "history.csv", "sensors.csv", "failure_bands.csv", "band_strain.csv",
+                           "particles.csv", "snapshots/particles.xdmf", "checkpoint.bin"})
+    EXPECT_TRUE(fs::exists(out / file)) << file;
+  std::ifstream in(out / "summary.json");
+  const auto summary = nlohmann::json::parse(in);
+  EXPECT_EQ(summary["solver"], "sph");
+  const auto& shaking = summary["shaking_table"];
+  EXPECT_EQ(shaking["sensors"].size(), 7u);
+  EXPECT_EQ(shaking["sensors"][3]["name"], "SV1");
+  EXPECT_EQ(shaking["motion"]["integration"], "exact integration of the acceleration taken linear between samples");
+  EXPECT_GT(shaking["crest_settlement"].get<double>(), 0.0);
+  const std::string sensors = read_text(out / "sensors.csv");
+  EXPECT_EQ(sensors.rfind("time_s,SH1 horizontal (m),", 0), 0u) << sensors.substr(0, 80);
+}
+
+TEST(SeismicCommand, SphShakingTableNeedsAMotionAndDrySoil) {
+  const fs::path out = fresh_folder("seismic_sph_errors");
+  std::ofstream(out / "no_motion.toml") << coarse_shaking_case("");
+  auto run = run_slopelab("seismic " + (out / "no_motion.toml").string() + " --solver sph -q -o " + out.string(), true);
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("earthquake: missing required table for `slopelab seismic --solver sph`"),
+            std::string::npos)
+      << run.output;
+  std::ofstream(out / "wet.toml") << coarse_shaking_case(
+      "[earthquake]\nsine = { amplitude = 0.4, frequency = 5.0, cycles = 4 }\n\n"
+      "[water]\nru = 0.2\n\n");
+  run = run_slopelab("seismic " + (out / "wet.toml").string() + " --solver sph -q -o " + out.string(), true);
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_NE(run.output.find("water: the SPH shaking table runs dry soil"), std::string::npos) << run.output;
+}
+
 TEST(SeismicCommand, NeedsALemTable) {
   const auto run = run_slopelab("seismic " + source_dir + "/benchmarks/verification/dupuit-dam/case.toml -q -o " +
                                 fresh_folder("seismic_no_lem").string(), true);

@@ -162,6 +162,48 @@ TEST(TableMotion, PulseIsAJumpAndInterpolationIsRightContinuous) {
   EXPECT_NEAR(table.displacement.back(), 0.5 * 3.0 * 0.25 + 1.5 * 1.0, 1e-14);
 }
 
+// Between samples the table state is the exact integral too: a sine's
+// closed form at times that are not samples; rest before the start; the
+// final velocity carried on after the end; just after a pulse's jump.
+TEST(TableMotion, StateBetweenSamplesIsTheExactIntegral) {
+  const double amplitude = 2.0, frequency = 1.0, omega = 2.0 * M_PI * frequency;
+  const GroundMotion sine = sine_motion(amplitude, frequency, 3.0, 0.0, 1e-3);
+  const TableMotion table = integrate_table_motion(sine.time, sine.horizontal);
+  for (const double t : {0.0123456, 0.77777, 1.5000333, 2.9994}) {
+    const TableState state = table_state_at(table, t);
+    // The sine sampled every 1 ms and taken linear between: within 1e-5.
+    EXPECT_NEAR(state.acceleration, amplitude * std::sin(omega * t), 1e-4);
+    EXPECT_NEAR(state.velocity, amplitude / omega * (1.0 - std::cos(omega * t)), 1e-5);
+    EXPECT_NEAR(state.displacement, amplitude / omega * (t - std::sin(omega * t) / omega), 1e-5);
+  }
+  // A signal that is linear between samples is integrated exactly: a = 4t.
+  const TableMotion ramp = integrate_table_motion({0.0, 0.3, 0.7, 1.0}, {0.0, 1.2, 2.8, 4.0});
+  for (const double t : {0.1, 0.45, 0.9999}) {
+    const TableState state = table_state_at(ramp, t);
+    EXPECT_NEAR(state.acceleration, 4.0 * t, 1e-14);
+    EXPECT_NEAR(state.velocity, 2.0 * t * t, 1e-14);
+    EXPECT_NEAR(state.displacement, 2.0 * t * t * t / 3.0, 1e-14);
+  }
+  for (std::size_t i = 0; i < table.time.size(); i += 333) {
+    const TableState at_sample = table_state_at(table, table.time[i]);
+    EXPECT_NEAR(at_sample.velocity, table.velocity[i], 1e-15);
+    EXPECT_NEAR(at_sample.displacement, table.displacement[i], 1e-15);
+  }
+  const TableState before = table_state_at(table, -0.5);
+  EXPECT_EQ(before.acceleration, 0.0);
+  EXPECT_EQ(before.displacement, 0.0);
+  const TableState after = table_state_at(table, 4.0);
+  EXPECT_EQ(after.acceleration, 0.0);
+  EXPECT_NEAR(after.velocity, table.velocity.back(), 1e-15);
+  EXPECT_NEAR(after.displacement, table.displacement.back() + table.velocity.back() * 1.0, 1e-12);
+
+  const GroundMotion pulse = rectangular_pulse(3.0, 0.5, 1.0);
+  const TableMotion pulse_table = integrate_table_motion(pulse.time, pulse.horizontal);
+  EXPECT_EQ(table_state_at(pulse_table, 0.5).acceleration, 0.0);
+  EXPECT_NEAR(table_state_at(pulse_table, 0.25).displacement, 0.5 * 3.0 * 0.0625, 1e-15);
+  EXPECT_NEAR(table_state_at(pulse_table, 0.75).displacement, 0.375 + 1.5 * 0.25, 1e-14);
+}
+
 // A minimal case with an [earthquake] table (line 12 on).
 std::string earthquake_case(const std::string& earthquake) {
   return R"([[materials]]
