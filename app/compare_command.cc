@@ -64,11 +64,17 @@ int run_compare(const RunOptions& options, const std::vector<std::string>& asked
   if (options.json) {
     nlohmann::json printed{{"compare", rows}};
     if (summary.contains("seismic")) printed["seismic"] = summary["seismic"];
+    if (summary.contains("shaking_table")) printed["shaking_table"] = summary["shaking_table"];
     std::cout << printed.dump(2) << "\n";
   } else if (!options.quiet) {
     std::cout << (study_case.title.empty() ? study_case.path : study_case.title) << "\n";
     print_rows(rows);
     if (summary.contains("seismic")) print_seismic(summary["seismic"]);
+    if (summary.contains("shaking_table"))
+      std::cout << "  seismic, SPH shaking table  crest displacement "
+                << coupling::fixed_decimals(100.0 * summary["shaking_table"]["crest_displacement"].get<double>(), 2)
+                << " cm, toe advance "
+                << coupling::fixed_decimals(100.0 * summary["shaking_table"]["toe_advance"].get<double>(), 2) << " cm\n";
     if (water.seepage_runs > 0)
       std::cout << "  pore pressures: one FE seepage analysis (" << coupling::fixed_decimals(water.seepage_elapsed_s, 2)
                 << " s), shared by every analysis\n";

@@ -12,6 +12,7 @@ add_library(slopelab_core
   case_study.cc
   case_earthquake.cc
   ground_motion.cc
+  spectrum.cc
   ground_motion_record.cc
   case_schema.cc
   material.cc

@@ -42,6 +42,7 @@ struct KeySpec {
   std::string default_text;             // shown in docs ("" = none)
   Range range;
   std::vector<std::string> choices;     // allowed strings (string, string_list)
+  bool may_be_empty = false;            // a string list that may be [] (else at least one element)
   std::string help;
 };
 

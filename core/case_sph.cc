@@ -39,7 +39,8 @@ std::vector<KeySpec> sph_schema_keys() {
       unit(fallback(above(key("sph.output_interval", K::number, "Simulated time between field snapshots (HDF5 + XDMF) and history rows."), 0.0), 0.1), "s"),
       unit(fallback(range(key("sph.checkpoint_interval", K::number, "Simulated time between checkpoints, rewritten atomically: of the runout (results/<case>/checkpoint.bin) and of the SPH footing's penetration (footing_checkpoint.bin). slopelab runout --resume and slopelab footing --solver sph --resume continue from the last one and reproduce the uninterrupted run. 0: no checkpoints."), 0.0, true, 1e9, true), 0.0), "s"),
       fallback(range(key("sph.strength_factor", K::number, "Strength reduction factor F for the runout: c / F and atan(tan(phi) / F)."), 1.0, true, 100.0, true), 1.0),
-      choices(fallback_text(key("sph.walls", K::string_list, "Section sides closed by free-roller walls (ghost particles, Bui et al. 2008); the base is always a fixed wall. A particle leaving an open side stops the run."), "[\"left\", \"right\"]"), {"left", "right"}),
+      fallback(key("sph.periodic", K::boolean, "Join the section's left and right ends (periodic sides): a particle leaving one end enters the other, and each end sees the other's particles as its neighbours. For an infinitely long layer or slope (a site-response layer on a shaking table) in a section one period long; the two ends must have the same ground elevation, the length must be a whole number of dx, and walls = []."), 0.0, "false"),
+      may_be_empty(choices(fallback_text(key("sph.walls", K::string_list, "Section sides closed by free-roller walls (ghost particles, Bui et al. 2008); the base is always a fixed wall. [] leaves both sides open; a particle leaving an open side stops the run."), "[\"left\", \"right\"]"), {"left", "right"})),
   };
 }
 
@@ -132,6 +133,9 @@ std::optional<SphSettings> read_sph(const TableReader& top) {
   sph.checkpoint_interval = table->number("checkpoint_interval").value_or(sph.checkpoint_interval);
   sph.strength_factor = table->number("strength_factor").value_or(sph.strength_factor);
   if (auto walls = table->string_list("walls")) sph.walls = *walls;
+  sph.periodic = table->boolean("periodic").value_or(sph.periodic);
+  if (sph.periodic && !sph.walls.empty())
+    table->error("periodic", "periodic sides and free-roller walls on the same sides (expected walls = [] with periodic = true)");
   return sph;
 }
 

@@ -24,6 +24,11 @@ inline KeySpec required(KeySpec spec) {
   spec.required = true;
   return spec;
 }
+// A string list whose empty value [] is meaningful (sph.walls = []: no wall).
+inline KeySpec may_be_empty(KeySpec spec) {
+  spec.may_be_empty = true;
+  return spec;
+}
 inline KeySpec unit(KeySpec spec, std::string text) {
   spec.unit = std::move(text);
   return spec;

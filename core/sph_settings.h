@@ -44,6 +44,7 @@ struct SphSettings {
   double checkpoint_interval = declared_number("sph.checkpoint_interval");         // s of runout between checkpoints (0: none)
   double strength_factor = declared_number("sph.strength_factor");             // F: c / F, atan(tan φ / F)
   std::vector<std::string> walls = declared_list("sph.walls");  // free-roller walls
+  bool periodic = declared_flag("sph.periodic");  // left and right ends joined
 };
 
 }  // namespace slopelab::core

@@ -266,7 +266,7 @@ std::optional<std::vector<std::string>> TableReader::string_list(const std::stri
     }
     values.push_back(std::move(value));
   }
-  if (ok && values.empty()) {
+  if (ok && values.empty() && !spec(key).may_be_empty) {
     diagnostics_->error(node->source(), key_path(key),
                         "empty list (expected at least one of " +
                             describe_allowed(spec(key)).substr(7) + ")");
@@ -293,7 +293,7 @@ std::optional<std::vector<double>> TableReader::number_list(const std::string& k
     }
     values.push_back(*value);
   }
-  if (ok && values.empty()) {
+  if (ok && values.empty() && !spec(key).may_be_empty) {
     diagnostics_->error(node->source(), key_path(key), "empty list (expected at least one number)");
     ok = false;
   }

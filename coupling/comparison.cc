@@ -1,5 +1,7 @@
 #include "coupling/comparison.h"
 
+#include <algorithm>
+
 #include <chrono>
 #include <fstream>
 #include <iomanip>
@@ -74,7 +76,8 @@ const char* method_notes =
 
 // The seismic table: per LEM method the FOS at lem.seismic_kh (the rows'),
 // the yield coefficient, Newmark's displacement and Jibson's estimate.
-void seismic_table(std::ostringstream& html, const nlohmann::json& rows, const nlohmann::json& seismic) {
+void seismic_table(std::ostringstream& html, const nlohmann::json& rows, const nlohmann::json& seismic,
+                   const nlohmann::json& shaking) {
   html << "<h2>Seismic (limit equilibrium)</h2><p>The yield coefficient k<sub>y</sub> is the horizontal "
        << "pseudo-static coefficient at which the critical surface has FOS = 1 (the search repeated at every k); "
        << "Newmark's rigid block slides while the base acceleration exceeds k<sub>y</sub> g "
@@ -106,10 +109,19 @@ void seismic_table(std::ostringstream& html, const nlohmann::json& rows, const n
          << "</td></tr>";
   }
   html << "</table>";
+  // The SPH shaking table on the same section and motion: its permanent
+  // crest displacement beside Newmark's (a comparison: the block is rigid
+  // and slides on one surface, the SPH soil deforms, amplifies the motion
+  // and fails progressively).
+  if (!shaking.is_null())
+    html << "<p>SPH shaking table (the same motion moving base and walls): permanent crest displacement "
+         << fixed_decimals(100.0 * shaking["crest_displacement"].get<double>(), 2) << " cm (settlement "
+         << fixed_decimals(100.0 * shaking["crest_settlement"].get<double>(), 2) << " cm), toe advance "
+         << fixed_decimals(100.0 * shaking["toe_advance"].get<double>(), 2) << " cm, relative to the table.</p>";
 }
 
 std::string html_page(const core::Case& study_case, const nlohmann::json& rows, const fs::path& figure,
-                      const nlohmann::json& seismic) {
+                      const nlohmann::json& seismic, const nlohmann::json& shaking) {
   std::ostringstream html;
   html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>slopelab compare</title>"
        << "<style>body{font-family:sans-serif;margin:2em;max-width:64em}table{border-collapse:collapse}"
@@ -145,7 +157,7 @@ std::string html_page(const core::Case& study_case, const nlohmann::json& rows, 
     html << "</tr>";
   }
   html << "</table>";
-  if (!seismic.is_null()) seismic_table(html, rows, seismic);
+  if (!seismic.is_null()) seismic_table(html, rows, seismic, shaking);
   for (const auto& row : rows)
     if (row.contains("vs_bishop") && row["vs_bishop"].contains("status") &&
         row["vs_bishop"]["status"] != "compared")
@@ -316,8 +328,8 @@ SolverAvailability availability(const core::Case& study_case, const std::string&
   if (solver == "lem") return {study_case.lem.has_value(), "a [lem] table with a [lem.search]"};
   if (solver == "fem") return fem_availability(study_case);
   if (solver == "sph")
-    return {study_case.srm.has_value() && study_case.sph.has_value(),
-            "an [srm] table (its [srm.sph] for the trials) and an [sph] table"};
+    return {study_case.sph.has_value() && (study_case.srm.has_value() || study_case.earthquake.has_value()),
+            "an [sph] table, and an [srm] table (its [srm.sph] for the trials) or an [earthquake] table"};
   return {false, "a solver the compare command knows (lem, fem, sph)"};
 }
 
@@ -364,7 +376,7 @@ nlohmann::json run_comparison(const core::Case& study_case, const WaterField& wa
       if (progress) std::cout << "FE strength reduction ...\n" << std::flush;
       const nlohmann::json summary = run_fem_srm(study_case, water, folder / "fem-srm", fem_run, bishop_critical);
       rows.push_back(srm_row("FE SRM (" + study_case.srm->fem.model + ")", "fem", summary["srm"]));
-    } else if (solver == "sph") {
+    } else if (solver == "sph" && study_case.srm) {
       if (progress) std::cout << "SPH strength reduction ...\n" << std::flush;
       const nlohmann::json summary = run_sph_srm(study_case, water, folder / "sph-srm", run, bishop_critical);
       rows.push_back(srm_row("SPH SRM (Drucker-Prager)", "sph", summary["srm"]));
@@ -376,9 +388,21 @@ nlohmann::json run_comparison(const core::Case& study_case, const WaterField& wa
     if (progress) std::cout << "Yield coefficients and Newmark ...\n" << std::flush;
     seismic = run_lem_seismic(study_case, *water, folder / "seismic", quiet).summary["seismic"];
   }
+  // With the SPH solver and a motion: the shaking table on the same section
+  // (dry soil only, as `seismic --solver sph`).
+  nlohmann::json shaking;
+  const bool with_sph = std::find(solvers.begin(), solvers.end(), "sph") != solvers.end();
+  if (with_sph && study_case.earthquake && study_case.water.source == core::WaterSettings::Source::dry) {
+    if (progress) std::cout << "SPH shaking table ...\n" << std::flush;
+    RunSettings shaking_run = run;
+    shaking_run.checkpoint = false;
+    shaking_run.resume = false;
+    shaking = run_sph_seismic(study_case, folder / "sph-shaking", shaking_run).summary["shaking_table"];
+  }
   nlohmann::json summary = core::summary_header("compare", study_case.path, study_case.title, study_case.input_json);
   summary["compare"] = rows;
   if (!seismic.is_null()) summary["seismic"] = seismic;
+  if (!shaking.is_null()) summary["shaking_table"] = shaking;
   summary["solvers"] = solvers;
   // Every analysis above used this one field: a seepage source ran once.
   summary["water"] = water.summary();
@@ -388,7 +412,7 @@ nlohmann::json run_comparison(const core::Case& study_case, const WaterField& wa
   const bool drawn = core::draw_figure("plot_compare.py", folder, quiet) == core::FigureStatus::drawn;
   summary["figure_drawn"] = drawn;
   core::write_file_atomically(folder / "compare.json", summary.dump(2) + "\n");
-  core::write_file_atomically(folder / "compare.html", html_page(study_case, rows, folder / "compare.png", seismic));
+  core::write_file_atomically(folder / "compare.html", html_page(study_case, rows, folder / "compare.png", seismic, shaking));
   return summary;
 }
 

@@ -163,6 +163,21 @@ std::map<std::string, SolverRunner> verification_runners() {
       return footing_values(run_sph_footing(study_case, water, output, run)["footing"]);
     }
     if (study_case.srm) return srm_values(run_sph_srm(study_case, water, output, quiet_run(true))["srm"]);
+    // [earthquake]: the shaking table; its measures, and each horizontal
+    // sensor's first resonance (method: the sensor's name).
+    if (study_case.earthquake) {
+      const ShakingRun shaking = run_sph_seismic(study_case, output, quiet_run(false));
+      const sph::ShakingResult& result = shaking.result;
+      std::vector<ComputedValue> values{{"shaking", "crest_settlement", result.final_crest_settlement},
+                                        {"shaking", "crest_displacement", result.final_crest_displacement},
+                                        {"shaking", "toe_advance", result.final_toe_advance},
+                                        {"shaking", "max_displacement", result.final_max_displacement}};
+      for (const sph::ShakingSensorTrace& sensor : result.sensors) {
+        values.push_back({sensor.name, "sensor_displacement", sensor.displacement.back()});
+        if (sensor.first_resonance) values.push_back({sensor.name, "first_resonance_frequency", *sensor.first_resonance});
+      }
+      return values;
+    }
     sph::RunoutOptions runout_options;
     runout_options.pore_pressure = water.field_if_wet();
     const sph::RunoutResult result = sph::run_runout(study_case, runout_options);

@@ -25,6 +25,7 @@ slopelab_test(test_core unit
   core/test_checkpoint.cc
   core/test_limits.cc
   core/test_ground_motion.cc
+  core/test_spectrum.cc
   core/test_probability.cc
   core/test_docs.cc)
 # The SPH and FE test programs take every file of their folder.

@@ -6,6 +6,7 @@ target_compile_definitions(bench_lem PRIVATE SLOPELAB_SOURCE_DIR="${PROJECT_SOUR
 
 add_executable(bench_sph bench_sph.cc)
 target_link_libraries(bench_sph PRIVATE slopelab_sph benchmark::benchmark OpenMP::OpenMP_CXX)
+target_compile_definitions(bench_sph PRIVATE SLOPELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_seepage bench_seepage.cc)
 target_link_libraries(bench_seepage PRIVATE slopelab_fem benchmark::benchmark)

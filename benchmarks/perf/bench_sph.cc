@@ -2,13 +2,21 @@
 // time steps ÷ wall seconds) of the 2D plane-strain Drucker–Prager solver
 // (c = 1 kPa, φ = 30°, ψ = 0, E = 5 MPa, cubic spline, h = 1.2 dx) on a
 // square block of soil collapsing under gravity between roller walls on a
-// fixed base; ~1e4 and ~1e5 particles, 1 and 2 threads.
+// fixed base; ~1e4 and ~1e5 particles, 1 and 2 threads. And the GEOMATE
+// shaking-table slope (benchmarks/shaking-table, 3 275 particles, dx 1 cm)
+// shaken by its record with the moving box: steps per second, and the
+// wall time its 14 s of shaking take at that rate.
 //
 //   build/benchmarks/perf/bench_sph --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
 #include <cmath>
+#include <string>
+
+#include "core/case.h"
+#include "core/ground_motion.h"
+#include "sph/analyses/slope_model.h"
 
 #include "sph/models/drucker_prager.h"
 #include "sph/numerics/particle_generation.h"
@@ -61,7 +69,39 @@ void DruckerPragerSteps(benchmark::State& state) {
       static_cast<double>(solver.n_soil()) * steps, benchmark::Counter::kIsRate);
 }
 
+// args: threads. The shaking phase's steps from the slope at rest (gravity
+// switched on with the record: the cost per step is the same).
+void GeomateShakingTable(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  const slopelab::core::Case study_case = slopelab::core::read_case(
+      std::string(SLOPELAB_SOURCE_DIR) + "/benchmarks/shaking-table/geomate-masa-slope-psi0.toml");
+  SlopeModel model = build_slope_model(study_case);
+  model.settings.min_parallel_particles = state.range(0) > 1 ? 0 : model.settings.min_parallel_particles;
+  SphSolver<2> solver(std::move(model.soil), std::move(model.boundary), model.settings,
+                      make_section_models(study_case, study_case.sph->model, 1.0));
+  const slopelab::core::GroundMotion& motion = study_case.earthquake->motion;
+  const slopelab::core::TableMotion table = slopelab::core::integrate_table_motion(motion.time, motion.horizontal);
+  solver.attach_moving_box([&table](double t) {
+    return Vector<2>(t > 0.0 ? slopelab::core::table_state_at(table, t).displacement : 0.0, 0.0);
+  });
+  for (int n = 0; n < 30; ++n) solver.step();
+  long steps = 0;
+  for (auto _ : state) {
+    solver.step();
+    ++steps;
+  }
+  state.counters["particles"] = static_cast<double>(solver.n_soil());
+  state.counters["threads"] = static_cast<double>(state.range(0));
+  state.counters["steps_per_s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
+  // Wall seconds for 14 s of shaking, (14 / dt) steps at the measured
+  // rate (kIsRate | kInvert: seconds per unit counted).
+  state.counters["time_for_14_s"] = benchmark::Counter(static_cast<double>(steps) / (14.0 / solver.time_step()),
+                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
+
+BENCHMARK(GeomateShakingTable)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
 
 BENCHMARK(DruckerPragerSteps)
     ->Args({100, 1})

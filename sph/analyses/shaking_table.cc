@@ -13,6 +13,7 @@
 
 #include "core/ground_motion.h"
 #include "core/schema_builders.h"
+#include "core/spectrum.h"
 #include "sph/analyses/checkpoint.h"
 #include "sph/analyses/initial_state.h"
 #include "sph/analyses/slope_model.h"
@@ -392,11 +393,33 @@ void describe_motion(ShakingResult& result, const core::EarthquakeSettings& eart
   result.final_table_displacement = table.sign() * (motion.displacement.empty() ? 0.0 : motion.displacement.back());
 }
 
+// The first resonance of every horizontal sensor (ShakingSensorTrace).
+void find_resonances(ShakingResult& result) {
+  if (result.history.size() < 16) return;
+  std::vector<double> time, table;
+  for (const ShakingHistoryRow& row : result.history) {
+    time.push_back(row.time);
+    table.push_back(row.table_acceleration);
+  }
+  const double duration = time.back() - time.front();
+  const double sampling = (time.size() - 1) / duration;
+  const double lowest = 2.0 / duration, highest = 0.25 * sampling;
+  if (!(highest > lowest)) return;
+  // Steps of a twentieth of the spectrum's resolution 1/T.
+  const int steps = static_cast<int>(std::min(20000.0, std::ceil((highest - lowest) * duration * 20.0)));
+  for (ShakingSensorTrace& sensor : result.sensors)
+    if (sensor.direction == "horizontal")
+      sensor.first_resonance = core::first_resonance(time, table, sensor.displacement, lowest, highest, steps);
+}
+
 void reduce_shaking(ShakingResult& result, const SphSolver<2>& solver) {
+  find_resonances(result);
   result.steps = solver.steps();
   result.simulated_time = solver.time();
   result.final_crest_settlement = result.history.back().crest_settlement;
   result.final_toe_advance = result.history.back().toe_advance;
+  result.final_crest_displacement =
+      std::hypot(result.history.back().crest_settlement, result.history.back().crest_horizontal);
   result.final_max_displacement = solver.max_displacement();
   result.wall_reflections = solver.wall_reflections();
   const auto& p = solver.particles();
@@ -491,7 +514,8 @@ nlohmann::json to_json(const ShakingResult& r) {
     sensors.push_back({{"name", s.name}, {"direction", s.direction}, {"point", {s.x, s.y}},
                        {"particle", {s.particle_x, s.particle_y}},
                        {"final_displacement", s.displacement.empty() ? 0.0 : s.displacement.back()},
-                       {"peak_displacement", core::peak_magnitude(s.displacement)}});
+                       {"peak_displacement", core::peak_magnitude(s.displacement)},
+                       {"first_resonance_hz", s.first_resonance ? nlohmann::json(*s.first_resonance) : nlohmann::json()}});
   nlohmann::json bands = nlohmann::json::array();
   for (const FailureBand& b : r.bands)
     bands.push_back({{"start", b.start}, {"end", b.end}, {"particles", b.particles},
@@ -511,6 +535,7 @@ nlohmann::json to_json(const ShakingResult& r) {
                   {"final_table_displacement", r.final_table_displacement}}},
       {"after_time", r.after_time},
       {"crest_settlement", r.final_crest_settlement},
+      {"crest_displacement", r.final_crest_displacement},
       {"toe_advance", r.final_toe_advance},
       {"max_displacement", r.final_max_displacement},
       {"crest", {r.crest_x, r.crest_y}},

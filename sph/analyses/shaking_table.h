@@ -22,6 +22,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -63,6 +64,12 @@ struct ShakingSensorTrace {
   std::int64_t particle_id = -1;
   double particle_x = 0.0, particle_y = 0.0;  // m, that particle at the start
   std::vector<double> displacement;           // m, one per history row
+  // A horizontal sensor: the first resonance of the amplification of its
+  // motion over the table's (core::first_resonance), scanned from 2 / T to
+  // a quarter of the history's sampling rate; none when nothing rises
+  // above twice the table's motion (a layer's first natural frequency when
+  // the sensor is on its surface).
+  std::optional<double> first_resonance;  // Hz
 };
 
 // One interval's failure band: the particles whose plastic shear strain
@@ -104,6 +111,8 @@ struct ShakingResult {
   // table (m); plastic shear strain; material index.
   std::vector<std::array<double, 6>> final_particles;
   double final_crest_settlement = 0.0, final_toe_advance = 0.0, final_max_displacement = 0.0;
+  // The crest's permanent displacement, |(horizontal, vertical)| at the end.
+  double final_crest_displacement = 0.0;
   long wall_reflections = 0;
   std::filesystem::path xdmf;
   std::size_t n_snapshots = 0;

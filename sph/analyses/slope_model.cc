@@ -99,6 +99,21 @@ SlopeModel build_slope_model(const core::Case& study_case) {
     settings.walls.push_back(RollerWall{0, section.x_min(), -1});
   if (std::count(config.walls.begin(), config.walls.end(), "right") > 0)
     settings.walls.push_back(RollerWall{0, section.x_max(), +1});
+  if (config.periodic) {
+    // The two ends must meet: one ground elevation, a whole number of dx.
+    const auto& vertices = section.surface().vertices();
+    const double length = section.x_max() - section.x_min();
+    const double columns = length / config.dx;
+    std::string problem;
+    if (std::abs(vertices.front().y - vertices.back().y) > 1e-9 * (1.0 + std::abs(vertices.front().y)))
+      problem = "the section's ends are at different ground elevations";
+    else if (std::abs(columns - std::round(columns)) > 1e-6)
+      problem = "the section's length " + std::to_string(length) + " m is not a whole number of dx";
+    if (!problem.empty())
+      throw core::CaseError({study_case.path + ":" + std::to_string(config.source_line) + ":1: sph.periodic: " +
+                             problem + " (expected periodic ends that match: same elevation, length a multiple of dx)"});
+    settings.periodic = PeriodicSides{true, section.x_min(), section.x_max()};
+  }
   double top = section.base();
   for (const core::Point& p : section.surface().vertices()) top = std::max(top, p.y);
   settings.domain_lower = Vector<2>(section.x_min(), section.base());

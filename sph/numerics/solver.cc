@@ -43,6 +43,14 @@ SphSolver<dim>::SphSolver(Particles<dim> soil, Particles<dim> boundary,
   n_soil_ = particles_.size();
   n_boundary_ = boundary.size();
   parallel_ = n_soil_ >= settings_.min_parallel_particles;
+  if (settings_.periodic.enabled) {
+    for (const RollerWall& wall : settings_.walls)
+      if (wall.axis == 0) throw std::invalid_argument("periodic sides and a roller wall on the same axis");
+    // Each particle sees at most one image of another: the period must
+    // exceed twice the kernel support.
+    if (!(settings_.periodic.period() > 4.0 * settings_.smoothing_length))
+      throw std::invalid_argument("a periodic section must be longer than twice the kernel support (4h)");
+  }
   // Room for 1.5 times the neighbours of a particle in the initial lattice
   // (π (2h/dx)² in 2D, 4π/3 (2h/dx)³ in 3D): 28 at h = 1.2 dx in 2D.
   const double support_in_spacings = 2.0 * settings_.smoothing_length / settings_.dx;
@@ -101,6 +109,7 @@ void SphSolver<dim>::attach_moving_box(BoxDisplacement<dim> displacement) {
   box_wall_origin_.clear();
   for (const RollerWall& wall : settings_.walls) box_wall_origin_.push_back(wall.position);
   box_base_origin_ = settings_.base;
+  box_periodic_origin_ = settings_.periodic.lower;
   place_box(time_);
   box_displacement_at_start_ = box_displacement_;
 }
@@ -126,6 +135,11 @@ void SphSolver<dim>::place_box(double time) {
   for (std::size_t w = 0; w < settings_.walls.size(); ++w)
     settings_.walls[w].position = box_wall_origin_[w] + now[settings_.walls[w].axis];
   settings_.base = box_base_origin_ + now[dim - 1];
+  if (settings_.periodic.enabled) {
+    const double period = settings_.periodic.period();
+    settings_.periodic.lower = box_periodic_origin_ + now[0];
+    settings_.periodic.upper = settings_.periodic.lower + period;
+  }
 }
 
 template <int dim>
@@ -150,6 +164,7 @@ void SphSolver<dim>::build_ghosts() {
   particles_.resize(ghost_begin());
   ghost_wall_.clear();
   ghost_source_.clear();
+  build_periodic_ghosts();
   const double support = 2.0 * settings_.smoothing_length;
   const std::size_t ghost_begin = this->ghost_begin();
   for (std::size_t w = 0; w < settings_.walls.size(); ++w) {
@@ -160,7 +175,7 @@ void SphSolver<dim>::build_ghosts() {
     const std::size_t n_before = particles_.size();
     for (std::size_t i = 0; i < n_before; ++i) {
       if (i >= n_soil_ && i < ghost_begin) continue;  // boundary and footing particles
-      if (i >= ghost_begin && settings_.walls[ghost_wall_[i - ghost_begin]].axis == wall.axis) continue;
+      if (i >= ghost_begin && ghost_axis(i - ghost_begin) == wall.axis) continue;
       const double distance = (wall.position - particles_.position[i][wall.axis]) * wall.outward;
       if (distance < 0.0 || distance >= support) continue;
       const std::size_t g = particles_.size();
@@ -177,6 +192,31 @@ void SphSolver<dim>::build_ghosts() {
       ghost_wall_.push_back(static_cast<int>(w));
       ghost_source_.push_back(i);
     }
+  }
+}
+
+// Periodic copies: every soil particle within the kernel support of one
+// end appears beyond the other, shifted by the period, with its velocity
+// and stress unchanged (the copies are rebuilt every step as the mirror
+// ghosts are).
+template <int dim>
+void SphSolver<dim>::build_periodic_ghosts() {
+  if (!settings_.periodic.enabled) return;
+  const double support = 2.0 * settings_.smoothing_length;
+  const double lower = settings_.periodic.lower, upper = settings_.periodic.upper;
+  const double period = upper - lower;
+  for (std::size_t i = 0; i < n_soil_; ++i) {
+    const double x = particles_.position[i][0];
+    double shift = 0.0;
+    if (x - lower < support) shift = period;
+    else if (upper - x <= support) shift = -period;
+    else continue;
+    const std::size_t g = particles_.size();
+    particles_.resize(g + 1);
+    particles_.copy_from(particles_, i, g);
+    particles_.position[g][0] += shift;
+    ghost_wall_.push_back(-1);
+    ghost_source_.push_back(i);
   }
 }
 
@@ -677,8 +717,9 @@ void SphSolver<dim>::kick() {
   if (box_motion_) box_velocity_ = (box_motion_(time_ + dt) - box_motion_(time_)) / dt;
   for (std::size_t g = 0; g < ghost_source_.size(); ++g) {
     const std::size_t ghost = ghost_begin() + g;
-    const int axis = settings_.walls[ghost_wall_[g]].axis;
     particles_.velocity[ghost] = particles_.velocity[ghost_source_[g]];
+    if (ghost_wall_[g] < 0) continue;  // a periodic copy moves as its source
+    const int axis = ghost_axis(g);
     particles_.velocity[ghost][axis] = mirrored_normal_velocity(particles_.velocity[ghost][axis], axis);
   }
 }
@@ -734,6 +775,18 @@ void SphSolver<dim>::update_stress_and_drift() {
       x[dim - 1] = 2.0 * settings_.base - x[dim - 1];
       v[dim - 1] = mirrored_normal_velocity(v[dim - 1], dim - 1);
       ++reflections;
+    }
+    // Through a periodic end: in at the other (the initial position moves
+    // alike, so that the displacement stays continuous).
+    if (settings_.periodic.enabled) {
+      const double period = settings_.periodic.period();
+      if (x[0] >= settings_.periodic.upper) {
+        x[0] -= period;
+        particles_.initial_position[i][0] -= period;
+      } else if (x[0] < settings_.periodic.lower) {
+        x[0] += period;
+        particles_.initial_position[i][0] += period;
+      }
     }
     // Nor inside the footing (checked as the walls are).
     if (footing && footing->push_out(x, v)) ++footing_reflections;

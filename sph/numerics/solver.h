@@ -51,6 +51,18 @@ struct RollerWall {
   int outward = -1;
 };
 
+// Periodic sides on the first axis: the section's ends x = lower and
+// x = upper are joined, a particle leaving one enters the other and the
+// particles within the kernel support of one end see those of the other as
+// ghost copies shifted by the period (no mirror: velocity and stress as
+// they are). An infinitely long layer or slope in a box as short as its
+// period (the site-response layer; no side walls carry the soil).
+struct PeriodicSides {
+  bool enabled = false;
+  double lower = 0.0, upper = 0.0;  // m
+  double period() const { return upper - lower; }
+};
+
 // The displacement of a moving box (the base, its boundary particles and
 // the roller walls as one rigid body: a shaking table) at time t of the run,
 // from where they were built; zero for t <= 0 (at rest before).
@@ -77,6 +89,7 @@ struct SolverSettings {
   double gravity_tilt = 0.0;
   double base = 0.0;              // m, elevation of the fixed base
   std::vector<RollerWall> walls;
+  PeriodicSides periodic;  // on axis 0; not with walls on that axis
   // Pore water (Bui et al. 2009's effective-stress SPH): u at every soil
   // and boundary particle from this field, evaluated at the particle's
   // position and at time() every step (the particles move and the field may
@@ -202,6 +215,12 @@ class SphSolver {
  private:
   using Matrix = Eigen::Matrix<double, dim, dim>;
   void build_ghosts();
+  void build_periodic_ghosts();
+  // The axis a ghost is mirrored on (0 for a periodic copy).
+  int ghost_axis(std::size_t ghost) const {
+    const int wall = ghost_wall_[ghost];
+    return wall < 0 ? 0 : settings_.walls[static_cast<std::size_t>(wall)].axis;
+  }
   void update_pore_pressures();
   void compute_artificial_stress();
   void prepare_neighbours();
@@ -260,7 +279,7 @@ class SphSolver {
   std::vector<Vector<dim>> footing_pair_force_;  // per soil particle, this step
   Vector<dim> footing_force_ = Vector<dim>::Zero();
   long footing_reflections_ = 0;
-  std::vector<int> ghost_wall_;           // wall of each ghost (index − n_soil − n_boundary)
+  std::vector<int> ghost_wall_;           // wall of each ghost (index − n_soil − n_boundary); −1: periodic copy
   std::vector<std::size_t> ghost_source_;  // the particle it mirrors (soil or an earlier ghost)
   SolverSettings<dim> settings_;
   std::vector<std::unique_ptr<ConstitutiveModel>> models_;
@@ -277,6 +296,7 @@ class SphSolver {
   BoxDisplacement<dim> box_motion_;
   std::vector<double> box_wall_origin_;
   double box_base_origin_ = 0.0;
+  double box_periodic_origin_ = 0.0;  // periodic.lower when the box was attached
   Vector<dim> box_displacement_ = Vector<dim>::Zero();
   Vector<dim> box_velocity_ = Vector<dim>::Zero();
   Vector<dim> box_acceleration_ = Vector<dim>::Zero();

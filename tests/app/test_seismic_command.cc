@@ -116,6 +116,27 @@ TEST(SeismicCommand, SphShakingTableNeedsAMotionAndDrySoil) {
   EXPECT_NE(run.output.find("water: the SPH shaking table runs dry soil"), std::string::npos) << run.output;
 }
 
+// `compare --solvers lem,sph` on a case with a motion: k_y and Newmark per
+// method, and the SPH shaking table's crest displacement beside them.
+TEST(SeismicCommand, CompareShowsTheShakingTableBesideNewmark) {
+  const fs::path out = fresh_folder("seismic_compare_sph");
+  std::ofstream(out / "case.toml") << coarse_shaking_case(
+      "[earthquake]\nsine = { amplitude = 0.4, frequency = 5.0, cycles = 4, ramp_cycles = 1 }\n"
+      "baseline_correction = \"linear\"\n\n"
+      "[lem]\nmethods = [\"bishop\"]\n[lem.search]\n"
+      "grid = { x = [0.3, 1.3], y = [0.55, 1.6], nx = 8, ny = 8, radii = 8 }\n\n");
+  const auto run = run_slopelab("compare " + (out / "case.toml").string() + " --solvers lem,sph --json -q -o " +
+                                out.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto printed = nlohmann::json::parse(run.output);
+  ASSERT_TRUE(printed.contains("shaking_table")) << run.output.substr(0, 400);
+  EXPECT_GT(printed["shaking_table"]["crest_displacement"].get<double>(), 0.0);
+  EXPECT_TRUE(printed["seismic"]["methods"][0]["yield_coefficient"].is_number());
+  const std::string html = read_text(out / "compare.html");
+  EXPECT_NE(html.find("SPH shaking table (the same motion moving base and walls)"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "sph-shaking" / "summary.json"));
+}
+
 TEST(SeismicCommand, NeedsALemTable) {
   const auto run = run_slopelab("seismic " + source_dir + "/benchmarks/verification/dupuit-dam/case.toml -q -o " +
                                 fresh_folder("seismic_no_lem").string(), true);

@@ -24,6 +24,7 @@ struct Layer {
   double width = 0.0, height = 0.0, dx = 0.0;
   bool walls = false;
   double gravity = 0.0;
+  bool periodic = false;
 };
 
 SphSolver<2> layer_solver(const Layer& layer) {
@@ -44,6 +45,7 @@ SphSolver<2> layer_solver(const Layer& layer) {
   settings.stress_epsilon = 0.0;
   settings.base = 0.0;
   if (layer.walls) settings.walls = {RollerWall{0, 0.0, -1}, RollerWall{0, layer.width, +1}};
+  if (layer.periodic) settings.periodic = PeriodicSides{true, 0.0, layer.width};
   settings.domain_lower = Vector<2>::Constant(-5.0);
   settings.domain_upper = Vector<2>::Constant(5.0 + layer.width);
   std::vector<std::unique_ptr<ConstitutiveModel>> models;
@@ -148,8 +150,13 @@ TEST(MovingBox, UniformMotionOfSoilAndBoxIsNoDeformation) {
 // +4.6 %): the base's velocity extrapolation with β capped at 1.5 puts the
 // zero velocity dx/6 below the base (H² is then 3.4 % larger at H/dx = 10),
 // and the kernel is truncated at the free surface. Hence 8 % at H/dx = 10.
-TEST(MovingBox, ShakenLayerDeformsAsTheShearBeam) {
-  const Layer layer{2.0, 0.2, 0.02, false, 0.0};
+namespace {
+
+struct ShearBeamFit {
+  double in_phase = 0.0, out_of_phase = 0.0, closed_form = 0.0;  // m
+};
+
+ShearBeamFit shake_layer(const Layer& layer) {
   SphSolver<2> solver = layer_solver(layer);
   const double frequency = 10.0, omega = 2.0 * M_PI * frequency, amplitude = 3.0, ramp = 2.0 / frequency;
   // Displacement of a = A sin ωt · min(1, t / ramp) from rest, integrated
@@ -175,7 +182,10 @@ TEST(MovingBox, ShakenLayerDeformsAsTheShearBeam) {
     const Vector<2>& x = solver.particles().position[i];
     if (std::abs(x[0] - 0.5 * layer.width) < 0.5 * layer.height && x[1] > layer.height - layer.dx) surface.push_back(i);
   }
-  ASSERT_FALSE(surface.empty());
+  if (surface.empty()) {
+    ADD_FAILURE() << "no surface particles";
+    return {};
+  }
   std::vector<std::int64_t> surface_ids;
   for (std::size_t i : surface) surface_ids.push_back(solver.particles().id[i]);
   // Least squares of u_rel(t) = s sin ωt + c cos ωt over the last two periods.
@@ -204,6 +214,56 @@ TEST(MovingBox, ShakenLayerDeformsAsTheShearBeam) {
   const double expected = -(amplitude / (omega * omega)) * (1.0 / std::cos(wave_number * layer.height) - 1.0);
   std::cout << "shear beam: surface amplitude " << sine_part << " m (closed form " << expected << "), out of phase "
             << cosine_part << " m\n";
-  EXPECT_NEAR(sine_part, expected, 0.08 * std::abs(expected));
-  EXPECT_LT(std::abs(cosine_part), 0.1 * std::abs(expected));
+  return {sine_part, cosine_part, expected};
+}
+
+}  // namespace
+
+TEST(MovingBox, ShakenLayerDeformsAsTheShearBeam) {
+  const ShearBeamFit fit = shake_layer({2.0, 0.2, 0.02, false, 0.0});
+  EXPECT_NEAR(fit.in_phase, fit.closed_form, 0.08 * std::abs(fit.closed_form));
+  EXPECT_LT(std::abs(fit.out_of_phase), 0.1 * std::abs(fit.closed_form));
+}
+
+// The same layer one tenth as wide with periodic sides: the infinite layer
+// itself, as close to the closed form as the wide one's middle.
+TEST(MovingBox, PeriodicLayerIsTheInfiniteShearBeam) {
+  const ShearBeamFit fit = shake_layer({0.2, 0.2, 0.02, false, 0.0, true});
+  EXPECT_NEAR(fit.in_phase, fit.closed_form, 0.08 * std::abs(fit.closed_form));
+  EXPECT_LT(std::abs(fit.out_of_phase), 0.1 * std::abs(fit.closed_form));
+}
+
+// A periodic layer drifting at a uniform speed through its ends (no base,
+// no gravity): every particle re-enters at the other end, stays inside,
+// keeps its neighbours (no stress arises) and its displacement is v t.
+TEST(MovingBox, PeriodicEndsLetTheSoilThroughUnchanged) {
+  const double dx = 0.02, width = 0.2, height = 0.1;
+  auto soil = box_particles<2>(Vector<2>::Zero(), Vector<2>(width, height), dx, density, 0);
+  SolverSettings<2> settings;
+  settings.dx = dx;
+  settings.smoothing_length = 1.2 * dx;
+  settings.sound_speed = std::sqrt(youngs_modulus / density);
+  settings.max_speed = settings.sound_speed;
+  settings.gravity = 0.0;
+  settings.base = -1.0;
+  settings.periodic = PeriodicSides{true, 0.0, width};
+  settings.domain_lower = Vector<2>::Constant(-1.0);
+  settings.domain_upper = Vector<2>::Constant(1.0);
+  std::vector<std::unique_ptr<ConstitutiveModel>> models;
+  models.push_back(std::make_unique<LinearElastic>(youngs_modulus, poisson_ratio));
+  SphSolver<2> solver(std::move(soil), Particles<2>{}, settings, std::move(models));
+  const double speed = 2.0;
+  for (std::size_t i = 0; i < solver.n_soil(); ++i) solver.particles().velocity[i] = Vector<2>(speed, 0.0);
+  double largest_stress = 0.0;
+  while (solver.time() < 1.5 * width / speed) solver.step();
+  const auto& p = solver.particles();
+  for (std::size_t i = 0; i < solver.n_soil(); ++i) {
+    EXPECT_GE(p.position[i][0], 0.0);
+    EXPECT_LT(p.position[i][0], width);
+    EXPECT_NEAR((p.position[i] - p.initial_position[i])[0], speed * solver.time(), 1e-6);
+    largest_stress = std::max(largest_stress, p.stress[i].norm());
+  }
+  // The free top and bottom rows relax a little (the lattice is not in
+  // equilibrium at a free surface), nothing more: no shock at the seam.
+  EXPECT_LT(largest_stress, 1e3);
 }

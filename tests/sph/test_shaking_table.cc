@@ -162,3 +162,27 @@ TEST(ShakingTable, ResumedRunReproducesTheUninterruptedOne) {
     EXPECT_EQ(resumed.bands[k].particles, reference.bands[k].particles);
   EXPECT_EQ(resumed.final_particles, reference.final_particles);
 }
+
+// A periodic section must join up: the same ground elevation at both ends
+// and a whole number of dx in its length (checked where the particles are
+// built, with the [sph] line).
+TEST(ShakingTable, PeriodicEndsMustMatch) {
+  std::string text = shaking_case("0.1");
+  text.replace(text.find("walls = [\"left\", \"right\"]"), 25, "walls = []\nperiodic = true");
+  const core::Case sloping = core::read_case_text(text, "shaking.toml");
+  auto message_of = [](const core::Case& study_case) {
+    try {
+      sph::run_shaking_table(study_case, {});
+    } catch (const core::CaseError& error) {
+      return error.messages().front();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message_of(sloping).find("sph.periodic: the section's ends are at different ground elevations"),
+            std::string::npos)
+      << message_of(sloping);
+  text.replace(text.find("surface = [[0.0, 0.5], [0.4, 0.5], [0.9, 0.0005], [1.0, 0.0005]]"), 64,
+               "surface = [[0.0, 0.3], [1.01, 0.3]]");
+  const core::Case odd_length = core::read_case_text(text, "shaking.toml");
+  EXPECT_NE(message_of(odd_length).find("is not a whole number of dx"), std::string::npos) << message_of(odd_length);
+}

@@ -142,3 +142,12 @@ TEST(SphCase, UnknownWall) {
 TEST(SphCase, CflOutOfRange) {
   expect_error("[sph]\ndx = 0.1\ncfl = 0.9\n", 16, "sph.cfl", "0 < cfl <= 0.5");
 }
+
+// Periodic ends exclude walls on those ends; [] is the way to say "none".
+TEST(SphCase, PeriodicSidesWithoutWalls) {
+  expect_error("[sph]\ndx = 0.1\nperiodic = true\n", 16, "sph.periodic", "expected walls = [] with periodic = true");
+  const auto study_case = read_case_text(std::string(valid_case) + "[sph]\ndx = 0.1\nwalls = []\nperiodic = true\n",
+                                         "case.toml");
+  EXPECT_TRUE(study_case.sph->walls.empty());
+  EXPECT_TRUE(study_case.sph->periodic);
+}
