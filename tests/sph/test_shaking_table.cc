@@ -186,3 +186,29 @@ TEST(ShakingTable, PeriodicEndsMustMatch) {
   const core::Case odd_length = core::read_case_text(text, "shaking.toml");
   EXPECT_NE(message_of(odd_length).find("is not a whole number of dx"), std::string::npos) << message_of(odd_length);
 }
+
+// Mirror symmetry: the slope mirrored about x = 0.5 m (facing −x) and shaken
+// by the reversed motion is the mirror image of the original: the same
+// crest settlement, the horizontal sensors' displacements reversed, the
+// vertical ones equal (to round-off: the particles are summed in another
+// order).
+TEST(ShakingTable, MirroredSlopeShakenInReverseIsTheMirrorImage) {
+  const std::string original = shaking_case("0.4");
+  std::string mirrored = original;
+  mirrored.replace(mirrored.find("surface = [[0.0, 0.5], [0.4, 0.5], [0.9, 0.0005], [1.0, 0.0005]]"), 64,
+                   "surface = [[0.0, 0.0005], [0.1, 0.0005], [0.6, 0.5], [1.0, 0.5]]");
+  mirrored.replace(mirrored.find("[seismic]\n"), 10, "[seismic]\npolarity = \"reversed\"\n");
+  mirrored.replace(mirrored.find("x = 0.65"), 8, "x = 0.35");
+  mirrored.replace(mirrored.find("x = 0.3\n"), 7, "x = 0.7");
+  const sph::ShakingResult right = sph::run_shaking_table(core::read_case_text(original, "right.toml"), {});
+  const sph::ShakingResult left = sph::run_shaking_table(core::read_case_text(mirrored, "left.toml"), {});
+  EXPECT_EQ(right.toe_direction, 1);
+  EXPECT_EQ(left.toe_direction, -1);
+  EXPECT_GT(right.final_crest_settlement, 0.005);
+  EXPECT_NEAR(left.final_crest_settlement, right.final_crest_settlement, 1e-4 * right.final_crest_settlement);
+  EXPECT_NEAR(left.final_crest_displacement, right.final_crest_displacement, 1e-4 * right.final_crest_displacement);
+  EXPECT_NEAR(left.sensors[0].displacement.back(), -right.sensors[0].displacement.back(),
+              1e-4 * std::abs(right.sensors[0].displacement.back()));
+  EXPECT_NEAR(left.sensors[1].displacement.back(), right.sensors[1].displacement.back(),
+              1e-4 * std::abs(right.sensors[1].displacement.back()));
+}
