@@ -82,19 +82,13 @@ void print_shaking(const core::Case& study_case, const coupling::ShakingRun& run
 
 int run_sph_seismic(const RunOptions& options) {
   const core::Case study_case = core::read_case(options.case_path);
-  if (!study_case.sph)
-    throw core::CaseError({study_case.path +
-                           ":1:1: sph: missing required table for `slopelab seismic --solver sph` (expected an "
-                           "[sph] table with at least dx)"});
-  if (!study_case.earthquake)
-    throw core::CaseError({study_case.path +
-                           ":1:1: earthquake: missing required table for `slopelab seismic --solver sph` (expected an "
-                           "[earthquake] table with the table's motion: record, sine or pulse)"});
+  // A missing [sph] or [earthquake] is reported by sph::run_shaking_table
+  // before it builds anything.
   if (study_case.water.source != core::WaterSettings::Source::dry)
     throw core::CaseError({study_case.path +
                            ":1:1: water: the SPH shaking table runs dry soil (expected no [water] table with "
                            "`slopelab seismic --solver sph`; the limit-equilibrium k_y takes it: --solver lem)"});
-  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "runout", "sph"));
+  core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "seismic", "sph"));
   const std::string folder = output_folder(options);
   coupling::RunSettings run;
   run.progress = !options.quiet && !options.json;
