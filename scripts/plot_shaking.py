@@ -80,7 +80,9 @@ def main(folder):
     ax.scatter(band_strain[:, 0], band_strain[:, 1], s=size, color="0.85", linewidths=0)
     threshold = shaking["failure_bands"]["strain"]
     colours = plt.cm.plasma(np.linspace(0.0, 0.9, max(1, len(bands))))
-    for k, band in enumerate(bands):
+    # Latest first, so that the earlier (usually smaller) bands stay visible on top.
+    for k in reversed(range(len(bands))):
+        band = bands[k]
         inside = band_strain[:, 2 + k] >= threshold
         if inside.any():
             ax.scatter(band_strain[inside, 0], band_strain[inside, 1], s=size, color=colours[k], linewidths=0,
