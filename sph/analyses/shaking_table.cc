@@ -205,8 +205,8 @@ void ShakingPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> models,
     solver_.attach_moving_box([this](double t) { return table_.displacement(t); });
     choose_crest_particles();
     result_.sensors = std::move(sensors);
-    strain_at_band_start_.assign(index_by_id(solver_).size(), 0.0);
     const auto index = index_by_id(solver_);
+    strain_at_band_start_.assign(index.size(), 0.0);
     for (std::size_t id = 0; id < index.size(); ++id)
       if (index[id] < solver_.n_soil()) strain_at_band_start_[id] = solver_.particles().plastic_shear_strain[index[id]];
     record();
@@ -359,7 +359,6 @@ void ShakingPhase::read_checkpoint() {
     result_.history = reader.get_vector<ShakingHistoryRow>();
     // The sensors are the case's (their names and points); the particles
     // they follow and their traces are the checkpoint's.
-    std::vector<ShakingSensorTrace> sensors;
     if (reader.get<std::uint64_t>() != result_.sensors.size())
       throw CheckpointError("checkpoint with another number of sensors (not the same case)");
     for (ShakingSensorTrace& sensor : result_.sensors) {
