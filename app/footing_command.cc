@@ -8,6 +8,7 @@
 
 #include "core/memory_estimate.h"
 #include "core/material_keys.h"
+#include "core/required_tables.h"
 #include "coupling/footing_run.h"
 #include "coupling/parallel_session.h"
 #include "coupling/pore_pressure_source.h"
@@ -21,8 +22,7 @@ namespace {
 int run_footing(const RunOptions& options, const std::string& solver) {
   const core::Case study_case = core::read_case(options.case_path);
   if (!study_case.footing)
-    throw core::CaseError({study_case.path +
-                           ":1:1: footing: missing required table for `slopelab footing` (expected a [footing] table)"});
+    throw core::missing_table(study_case.path, "footing", "`slopelab footing`", "a [footing] table");
   core::require_elastoplastic_keys(study_case, "slopelab footing --solver " + solver);
   core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "footing", solver));
   // MPI for the FE footing only (the SPH footing runs threaded).

@@ -6,6 +6,7 @@
 
 #include "core/memory_estimate.h"
 #include "core/case.h"
+#include "core/required_tables.h"
 #include "coupling/pore_pressure_source.h"
 #include "coupling/runout_run.h"
 
@@ -15,10 +16,7 @@ namespace fs = std::filesystem;
 
 int run_runout(const RunOptions& options) {
   const core::Case study_case = core::read_case(options.case_path);
-  if (!study_case.sph)
-    throw core::CaseError({study_case.path +
-                           ":1:1: sph: missing required table for `slopelab runout` (expected an "
-                           "[sph] table with at least dx)"});
+  core::required_sph(study_case, "`slopelab runout`");
   core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "runout", "sph"));
   const coupling::WaterField water = coupling::make_water_field(study_case);
   const fs::path folder = output_folder(options);

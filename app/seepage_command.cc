@@ -6,6 +6,7 @@
 
 #include "core/memory_estimate.h"
 #include "core/case.h"
+#include "core/required_tables.h"
 #include "coupling/parallel_session.h"
 #include "coupling/seepage_run.h"
 
@@ -43,8 +44,7 @@ void print_results(const fem::SeepageAnalysisResult& result, const core::Case& s
 int run_seepage(const RunOptions& options) {
   const core::Case study_case = core::read_case(options.case_path);
   if (!study_case.seepage)
-    throw core::CaseError({study_case.path +
-                           ":1:1: seepage: missing required table for `slopelab seepage` (expected a [seepage] table)"});
+    throw core::missing_table(study_case.path, "seepage", "`slopelab seepage`", "a [seepage] table");
   const std::vector<std::string> problems = core::check_seepage_case(study_case);
   if (!problems.empty()) throw core::CaseError(problems);
   core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "seepage", ""));

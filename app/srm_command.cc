@@ -7,6 +7,7 @@
 
 #include "core/memory_estimate.h"
 #include "core/material_keys.h"
+#include "core/required_tables.h"
 #include "coupling/parallel_session.h"
 #include "coupling/pore_pressure_source.h"
 #include "coupling/srm_run.h"
@@ -48,12 +49,8 @@ void print_results(const nlohmann::json& srm, const fs::path& folder) {
 int run_srm(const RunOptions& options, const std::string& solver) {
   const core::Case study_case = core::read_case(options.case_path);
   if (!study_case.srm)
-    throw core::CaseError({study_case.path +
-                           ":1:1: srm: missing required table for `slopelab srm` (expected an [srm] table)"});
-  if (solver == "sph" && !study_case.sph)
-    throw core::CaseError({study_case.path + ":" + std::to_string(study_case.srm->source_line) +
-                           ":1: sph: missing required table for `slopelab srm --solver sph` (expected an [sph] "
-                           "table with at least dx)"});
+    throw core::missing_table(study_case.path, "srm", "`slopelab srm`", "an [srm] table");
+  if (solver == "sph") core::required_sph(study_case, "`slopelab srm --solver sph`");
   core::require_elastoplastic_keys(study_case, "slopelab srm --solver " + solver);  // before any work
   core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "srm", solver));
   const coupling::ParallelSession session;

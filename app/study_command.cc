@@ -11,6 +11,7 @@
 
 #include "core/memory_estimate.h"
 #include "core/case.h"
+#include "core/required_tables.h"
 #include "coupling/parallel_session.h"
 #include "coupling/rainfall_study.h"
 
@@ -46,9 +47,7 @@ void print_summary(const core::Case& study_case, const coupling::StudyResult& re
 int run_study(const RunOptions& options, bool resume) {
   const core::Case study_case = core::read_case(options.case_path);
   if (!study_case.study)
-    throw core::CaseError({study_case.path +
-                           ":1:1: study: missing required table for `slopelab study` (expected a "
-                           "[study] table, see docs/case-file.md)"});
+    throw core::missing_table(study_case.path, "study", "`slopelab study`", "a [study] table, see docs/case-file.md");
   core::refuse_beyond_memory(study_case, core::memory_estimates(study_case, "study", ""));
   const coupling::ParallelSession session;  // the seepage and FE stages run deal.II
   const fs::path folder = output_folder(options);

@@ -19,6 +19,7 @@ add_library(slopelab_core
   memory_estimate.cc
   output.cc
   phreatic_surface.cc
+  required_tables.cc
   polyline.cc
   random_variable.cc
   reliability.cc

@@ -13,6 +13,7 @@
 #include "core/material_keys.h"
 #include "core/output.h"
 #include "core/section_json.h"
+#include "core/required_tables.h"
 #include "coupling/lem_run.h"
 #include "coupling/seismic_run.h"
 #include "coupling/srm_run.h"
@@ -354,9 +355,9 @@ std::vector<std::string> comparison_solvers(const core::Case& study_case, const 
                          state.requirement + ")");
   }
   if (!study_case.lem)
-    problems.push_back(study_case.path +
-                       ":1:1: lem: missing required table for `slopelab compare` (expected a [lem] table "
-                       "with a [lem.search]: every comparison is made against the LEM's critical circle)");
+    problems.push_back(core::missing_table_message(
+        study_case.path, "lem", "`slopelab compare`",
+        "a [lem] table with a [lem.search]: every comparison is made against the LEM's critical circle"));
   if (!problems.empty()) throw core::CaseError(problems);
   return chosen;
 }

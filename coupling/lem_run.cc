@@ -1,12 +1,11 @@
 #include "coupling/lem_run.h"
+#include "core/required_tables.h"
 
 namespace slopelab::coupling {
 
 void require_lem_table(const core::Case& study_case) {
   if (!study_case.lem)
-    throw core::CaseError({study_case.path +
-                           ":1:1: lem: missing required table for `slopelab lem` (expected a "
-                           "[lem] table with a [lem.search])"});
+    throw core::missing_table(study_case.path, "lem", "`slopelab lem`", "a [lem] table with a [lem.search]");
 }
 
 lem::LemAnalysisResult run_lem(const core::Case& study_case, const core::PorePressureField& water) {

@@ -18,6 +18,7 @@
 #include "coupling/runout_run.h"
 #include "coupling/seepage_field_archive.h"
 #include "core/time_mapped_pore_pressure.h"
+#include "core/required_tables.h"
 #include "fem/seepage/seepage_analysis.h"
 #include "fem/mechanics/strength_reduction.h"
 #include "lem/lem_analysis.h"
@@ -544,9 +545,8 @@ std::shared_ptr<const core::PorePressureField> runout_pore_pressure(const core::
 
 StudyResult run_rainfall_study(const core::Case& study_case, const StudyOptions& options) {
   if (!study_case.study || !study_case.seepage || !study_case.rainfall || !study_case.lem)
-    throw core::CaseError({study_case.path +
-                           ":1:1: study: missing required table for `slopelab study` (expected [study] "
-                           "with [seepage], [rainfall] and [lem], see docs/case-file.md)"});
+    throw core::missing_table(study_case.path, "study", "`slopelab study`",
+                              "[study] with [seepage], [rainfall] and [lem], see docs/case-file.md");
   const core::StudySettings& study = *study_case.study;
   StudyState state(options.folder, case_key(study_case));
   if (options.resume) state.load_for_resume();

@@ -4,6 +4,7 @@
 #include "core/output.h"
 #include "core/section_json.h"
 #include "core/units.h"
+#include "core/required_tables.h"
 #include "coupling/runout_run.h"
 #include "sph/output/shaking_output.h"
 
@@ -53,9 +54,9 @@ std::string trials_csv(const lem::SeismicAnalysisResult& result) {
 
 void require_seismic_tables(const core::Case& study_case) {
   if (!study_case.lem && !(study_case.seismic && study_case.seismic->yield_coefficient))
-    throw core::CaseError({study_case.path +
-                           ":1:1: lem: missing required table for `slopelab seismic` (expected a [lem] table with a "
-                           "[lem.search]: the yield acceleration is found by repeating its search; or a given seismic.yield_coefficient)"});
+    throw core::missing_table(study_case.path, "lem", "`slopelab seismic`",
+                              "a [lem] table with a [lem.search]: the yield acceleration is found by repeating its "
+                              "search; or a given seismic.yield_coefficient");
 }
 
 SeismicRun run_lem_seismic(const core::Case& study_case, const core::PorePressureField& water, const fs::path& folder,

@@ -1,6 +1,7 @@
 #include "coupling/verification_report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -14,8 +15,15 @@ namespace fs = std::filesystem;
 
 std::string report_number(const nlohmann::json& value, int digits) {
   if (!value.is_number()) return "–";
+  // Fixed decimals, unless they would show fewer than two significant
+  // digits of a value that is not zero (a displacement of 2e-5 m is not
+  // "0.0000").
+  const double number = value.get<double>();
   std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value.get<double>();
+  if (number != 0.0 && std::abs(number) < std::pow(10.0, 1 - digits))
+    out << std::scientific << std::setprecision(std::max(1, digits - 1)) << number;
+  else
+    out << std::fixed << std::setprecision(digits) << number;
   return out.str();
 }
 

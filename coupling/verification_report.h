@@ -8,7 +8,8 @@
 
 namespace slopelab::coupling {
 
-// A value of the report with `digits` decimals, "–" when it is not a number
+// A value of the report with `digits` decimals (in scientific notation when
+// those would show fewer than two significant digits), "–" when it is not a number
 // (a failed run), as the reports and the command's terminal table print it.
 std::string report_number(const nlohmann::json& value, int digits);
 

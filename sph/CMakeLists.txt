@@ -8,6 +8,7 @@ add_library(slopelab_sph
   analyses/gravity_loading.cc
   analyses/initial_state.cc
   analyses/k0_initialisation.cc
+  analyses/phase_loop.cc
   models/linear_elastic.cc
   models/mu_i_rheology.cc
   numerics/particle_generation.cc

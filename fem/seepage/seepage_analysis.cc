@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/output.h"
+#include "core/required_tables.h"
 #include "fem/seepage/richards.h"
 #include "fem/seepage/richards_distributed.h"
 #include "fem/seepage/seepage_output.h"
@@ -164,7 +165,7 @@ SeepageAnalysisResult run(Solver& solver, const core::Case& study_case, const Se
 
 SeepageAnalysisResult run_seepage_analysis(const core::Case& study_case, const SeepageRunOptions& options) {
   if (!study_case.seepage)
-    throw core::CaseError({study_case.path + ":1:1: seepage: missing required table (expected a [seepage] table)"});
+    throw core::missing_table(study_case.path, "seepage", "", "a [seepage] table");
   const auto start = std::chrono::steady_clock::now();
   RichardsProblem problem = problem_from_case(study_case);
   const int n_ranks = n_world_ranks();

@@ -1,8 +1,9 @@
 #pragma once
-// SPH checkpoints (the runout, sph/analyses/runout.h; the footing, sph/analyses/strip_footing.h;
+// SPH checkpoints (the runout, sph/analyses/runout.h; the shaking table, sph/analyses/shaking_table.h; the footing, sph/analyses/strip_footing.h;
 // the strength reduction, sph/analyses/strength_reduction.h) in the binary format of
 // core/checkpoint.h, and what the three analyses do with their checkpoint
-// files in one way (AnalysisCheckpoint).
+// files in one way (AnalysisCheckpoint; the step loop of the runout and the
+// shaking table around it: sph/analyses/phase_loop.h).
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -17,8 +18,8 @@ using core::CheckpointError;
 using core::CheckpointReader;
 using core::CheckpointWriter;
 
-// A runout's or a footing's checkpoint.
-inline constexpr core::CheckpointFormat sph_checkpoint_format{"slopelab SPH checkpoint\n", 2,
+// A runout's, a shaking table's or a footing's checkpoint.
+inline constexpr core::CheckpointFormat sph_checkpoint_format{"slopelab SPH checkpoint\n", 3,
                                                               "slopelab SPH checkpoint"};
 // A strength reduction's (each MPI rank its part, core::checkpoint_part_path).
 inline constexpr core::CheckpointFormat sph_srm_checkpoint_format{"slopelab SPH strength reduction checkpoint\n", 2,

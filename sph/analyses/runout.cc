@@ -10,9 +10,11 @@
 #include <memory>
 
 #include "core/time_mapped_pore_pressure.h"
+#include "core/required_tables.h"
 #include "sph/analyses/checkpoint.h"
 #include "sph/models/constitutive_model.h"
 #include "sph/analyses/initial_state.h"
+#include "sph/analyses/phase_loop.h"
 #include "sph/analyses/slope_model.h"
 #include "sph/output/snapshot_writer.h"
 #include "sph/numerics/solver.h"
@@ -60,14 +62,6 @@ double highest_soil(const SphSolver<2>& solver) {
   return top + 0.5 * solver.settings().dx - solver.settings().base;
 }
 
-const core::SphSettings& required_sph(const core::Case& study_case) {
-  if (!study_case.sph)
-    throw core::CaseError({study_case.path +
-                           ":1:1: sph: missing required table for `slopelab runout` (expected an "
-                           "[sph] table with at least dx)"});
-  return *study_case.sph;
-}
-
 // The set-up's sizes and steps in the result.
 void describe_set_up(RunoutResult& result, const SphSolver<2>& solver, const core::SphSettings& config) {
   result.n_particles = solver.n_soil();
@@ -80,9 +74,9 @@ void describe_set_up(RunoutResult& result, const SphSolver<2>& solver, const cor
 
 // The runout proper: from rest with the runout's models and water, a step
 // at a time until at rest or end_time, with the history (and snapshots)
-// every output_interval and a checkpoint every checkpoint_interval. The
-// loop's bookkeeping goes into the checkpoint with the solver state, so
-// that a resumed loop takes the same decisions at the same steps.
+// every output_interval and a checkpoint every checkpoint_interval
+// (PhaseLoop). The energy peak goes into the checkpoint with the history,
+// so that a resumed run finds the same rest at the same step.
 class RunoutPhase {
  public:
   RunoutPhase(const core::Case& study_case, const RunoutOptions& options, SphSolver<2>& solver,
@@ -92,26 +86,28 @@ class RunoutPhase {
         options_(options),
         solver_(solver),
         result_(result),
-        checkpoint_(options.checkpoint_file, {sph_checkpoint_format, "", "", "[sph]"}, study_case.input_json,
-                    options.stop_after_checkpoints),
-        resuming_(options.resume && checkpoint_.exists()) {}
+        loop_(solver, loop_settings(config_, options), study_case.input_json,
+              {[this] { return at_rest_after_step(); }, [this] { record(); },
+               [this](CheckpointWriter& writer) { write_bookkeeping(writer); },
+               [this](CheckpointReader& reader) { read_bookkeeping(reader); }}) {}
 
   // A resumed run restores everything from the checkpoint (including the
   // initial state's result), so the loading is skipped.
-  bool resuming() const { return resuming_; }
+  bool resuming() const { return loop_.resuming(); }
   void begin(std::vector<std::unique_ptr<ConstitutiveModel>> runout_models);
   void run_until_at_rest();
-  // Wall seconds and steps of this run's loop (particle steps per second).
-  double run_seconds() const { return seconds_since(run_start_); }
-  long run_steps() const { return solver_.steps() - first_step_; }
-  const SnapshotWriter* snapshots() const { return snapshots_.get(); }
-  int checkpoints_written() const { return checkpoint_.written(); }
+  const PhaseLoop& loop() const { return loop_; }
 
  private:
+  static PhaseLoopSettings loop_settings(const core::SphSettings& config, const RunoutOptions& options) {
+    return {config.output_interval, config.checkpoint_interval, options.checkpoint_file,
+            {sph_checkpoint_format, "sph-runout", "an SPH runout", "[sph]"}, options.stop_after_checkpoints,
+            options.resume, options.snapshot_folder};
+  }
   void record();
-  void write_checkpoint();
-  void read_checkpoint();
-  // Through end_time, or the kinetic energy past its peak below the tolerance.
+  void write_bookkeeping(CheckpointWriter& writer) const;
+  void read_bookkeeping(CheckpointReader& reader);
+  // The kinetic energy past its peak below the tolerance.
   bool at_rest_after_step();
 
   const core::Section& section_;
@@ -119,14 +115,8 @@ class RunoutPhase {
   const RunoutOptions& options_;
   SphSolver<2>& solver_;
   RunoutResult& result_;
-  AnalysisCheckpoint checkpoint_;
-  bool resuming_;
-  std::unique_ptr<SnapshotWriter> snapshots_;
-  double next_output_ = 0.0;
-  double next_checkpoint_ = 0.0;
   bool past_peak_ = false;
-  Clock::time_point run_start_;
-  long first_step_ = 0;
+  PhaseLoop loop_;
 };
 
 void RunoutPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> runout_models) {
@@ -137,86 +127,48 @@ void RunoutPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> runout_m
   solver_.set_pore_pressure_at_initial_position(options_.pore_pressure_carried);
   result_.toe_direction = section_.faces_left() ? -1 : +1;
   result_.initial_toe = initial_toe(section_, result_.toe_direction);
-  if (!options_.snapshot_folder.empty()) snapshots_ = std::make_unique<SnapshotWriter>(options_.snapshot_folder);
-  next_output_ = config_.output_interval;
-  next_checkpoint_ = config_.checkpoint_interval;
-  if (resuming_) {
-    read_checkpoint();
+  if (loop_.resuming()) {
+    loop_.read_checkpoint();
     result_.resumed_from = solver_.time();
   } else {
     solver_.restart_from_current_state();
     result_.initial_height = highest_soil(solver_);
-    record();
+    loop_.record();
   }
 }
 
 void RunoutPhase::run_until_at_rest() {
-  run_start_ = Clock::now();
-  first_step_ = solver_.steps();
-  PhaseProgress progress(options_.progress, solver_, "runout", config_.end_time);
-  while (solver_.time() < config_.end_time) {
-    solver_.step();
-    if (at_rest_after_step()) {
-      result_.at_rest = true;
-      break;
-    }
-    if (config_.checkpoint_interval > 0.0 && checkpoint_.enabled() && solver_.time() >= next_checkpoint_ - 1e-12) {
-      next_checkpoint_ += config_.checkpoint_interval;
-      write_checkpoint();
-    }
-    progress.when_due();
-  }
-  if (result_.history.back().time < solver_.time()) record();
+  result_.at_rest = loop_.run("runout", config_.end_time, options_.progress);
+  if (result_.history.back().time < solver_.time()) loop_.record();
+  result_.checkpoints_written = loop_.checkpoints_written();
 }
 
 bool RunoutPhase::at_rest_after_step() {
   const double energy = solver_.kinetic_energy();
   if (energy > result_.peak_kinetic_energy) result_.peak_kinetic_energy = energy;
   else if (energy < 0.5 * result_.peak_kinetic_energy) past_peak_ = true;
-  if (solver_.time() >= next_output_ - 1e-12) {
-    record();
-    next_output_ += config_.output_interval;
-  }
   return past_peak_ && energy < config_.kinetic_energy_tolerance * result_.peak_kinetic_energy;
 }
 
 void RunoutPhase::record() {
   result_.history.push_back({solver_.time(), solver_.kinetic_energy(), solver_.max_displacement(),
                              front_position(solver_, section_, result_.initial_toe, result_.toe_direction)});
-  if (snapshots_) snapshots_->write(solver_.particles(), solver_.n_soil(), solver_.time());
 }
 
-void RunoutPhase::write_checkpoint() {
-  checkpoint_.write(
-      [&](CheckpointWriter& writer) {
-        solver_.write_state(writer);
-        writer.put(result_.loading);
-        writer.put(result_.initial_height);
-        writer.put(result_.peak_kinetic_energy);
-        writer.put<std::uint8_t>(past_peak_);
-        writer.put(next_output_);
-        writer.put(next_checkpoint_);
-        writer.put_vector(result_.history);
-        SnapshotWriter::put_series(writer, snapshots_.get());
-      },
-      [&] { return " at t = " + std::to_string(solver_.time()) + " s"; });
-  result_.checkpoints_written = checkpoint_.written();
+void RunoutPhase::write_bookkeeping(CheckpointWriter& writer) const {
+  writer.put(result_.loading);
+  writer.put(result_.initial_height);
+  writer.put(result_.peak_kinetic_energy);
+  writer.put<std::uint8_t>(past_peak_);
+  writer.put_vector(result_.history);
 }
 
-void RunoutPhase::read_checkpoint() {
-  CheckpointReader reader = checkpoint_.open();
-  checkpoint_.read([&] {
-    solver_.read_state(reader);
-    result_.loading = reader.get<GravityLoadingResult>();
-    result_.initial_height = reader.get<double>();
-    result_.peak_kinetic_energy = reader.get<double>();
-    past_peak_ = reader.get<std::uint8_t>() != 0;
-    next_output_ = reader.get<double>();
-    next_checkpoint_ = reader.get<double>();
-    result_.history = reader.get_vector<RunoutHistoryRow>();
-    SnapshotWriter::get_series(reader, snapshots_.get());
-    AnalysisCheckpoint::expect_end(reader);
-  });
+void RunoutPhase::read_bookkeeping(CheckpointReader& reader) {
+  result_.loading = reader.get<GravityLoadingResult>();
+  result_.initial_height = reader.get<double>();
+  result_.peak_kinetic_energy = reader.get<double>();
+  past_peak_ = reader.get<std::uint8_t>() != 0;
+  result_.history = reader.get_vector<RunoutHistoryRow>();
 }
 
 // The runout distance, the travel time and the heights from the history
@@ -275,7 +227,7 @@ void final_particles(RunoutResult& result, const SphSolver<2>& solver) {
 }  // namespace
 
 RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& options) {
-  const core::SphSettings& config = required_sph(study_case);
+  const core::SphSettings& config = core::required_sph(study_case, "`slopelab runout`");
   const core::Section& section = study_case.section;
   const auto start = Clock::now();
   RunoutResult result;
@@ -316,14 +268,14 @@ RunoutResult run_runout(const core::Case& study_case, const RunoutOptions& optio
   reduce_runout(result, solver);
   surface_profiles(result, solver, section, config.dx);
   final_particles(result, solver);
-  if (const SnapshotWriter* snapshots = runout.snapshots()) {
+  if (const SnapshotWriter* snapshots = runout.loop().snapshots()) {
     result.xdmf = snapshots->xdmf_path();
     result.n_snapshots = snapshots->n_snapshots();
   }
   result.elapsed_s = seconds_since(start);
-  const double run_seconds = runout.run_seconds();
+  const double run_seconds = runout.loop().run_seconds();
   result.particle_steps_per_second =
-      run_seconds > 0.0 ? static_cast<double>(result.n_particles) * runout.run_steps() / run_seconds : 0.0;
+      run_seconds > 0.0 ? static_cast<double>(result.n_particles) * runout.loop().run_steps() / run_seconds : 0.0;
   return result;
 }
 

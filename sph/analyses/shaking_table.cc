@@ -14,8 +14,10 @@
 #include "core/ground_motion.h"
 #include "core/schema_builders.h"
 #include "core/spectrum.h"
+#include "core/required_tables.h"
 #include "sph/analyses/checkpoint.h"
 #include "sph/analyses/initial_state.h"
+#include "sph/analyses/phase_loop.h"
 #include "sph/analyses/slope_model.h"
 #include "sph/analyses/wall_clock.h"
 #include "sph/models/constitutive_model.h"
@@ -26,19 +28,10 @@ namespace slopelab::sph {
 
 namespace {
 
-const core::SphSettings& required_sph(const core::Case& study_case) {
-  if (!study_case.sph)
-    throw core::CaseError({study_case.path +
-                           ":1:1: sph: missing required table for `slopelab seismic --solver sph` (expected an "
-                           "[sph] table with at least dx)"});
-  return *study_case.sph;
-}
-
 const core::EarthquakeSettings& required_earthquake(const core::Case& study_case) {
   if (!study_case.earthquake)
-    throw core::CaseError({study_case.path +
-                           ":1:1: earthquake: missing required table for `slopelab seismic --solver sph` "
-                           "(expected an [earthquake] table with the table's motion: record, sine or pulse)"});
+    throw core::missing_table(study_case.path, "earthquake", "`slopelab seismic --solver sph`",
+                              "an [earthquake] table with the table's motion: record, sine or pulse");
   return *study_case.earthquake;
 }
 
@@ -132,9 +125,9 @@ std::vector<ShakingSensorTrace> place_sensors(const core::Case& study_case, cons
 
 // The shaking: from the settled state, the box moved with the table until
 // the motion's end + after_time, measuring at every output_interval and
-// closing a failure band at every failure_interval; its bookkeeping goes
-// into the checkpoint with the solver state, so that a resumed run takes
-// the same decisions at the same steps.
+// closing a failure band at every failure_interval (PhaseLoop). The sensors'
+// traces and the bands go into the checkpoint with the history, so that a
+// resumed run takes the same decisions at the same steps.
 class ShakingPhase {
  public:
   ShakingPhase(const core::Case& study_case, const ShakingOptions& options, SphSolver<2>& solver,
@@ -145,26 +138,30 @@ class ShakingPhase {
         solver_(solver),
         table_(table),
         result_(result),
-        checkpoint_(options.checkpoint_file, {sph_checkpoint_format, "sph-shaking", "an SPH shaking table", "[sph] / [earthquake] / [seismic]"},
-                    study_case.input_json, options.stop_after_checkpoints),
-        resuming_(options.resume && checkpoint_.exists()) {}
+        loop_(solver, loop_settings(config_, options), study_case.input_json,
+              {[this] { return close_band_when_due(); }, [this] { record(); },
+               [this](CheckpointWriter& writer) { write_bookkeeping(writer); },
+               [this](CheckpointReader& reader) { read_bookkeeping(reader); }}) {}
 
-  bool resuming() const { return resuming_; }
+  bool resuming() const { return loop_.resuming(); }
   void begin(std::vector<std::unique_ptr<ConstitutiveModel>> models, std::vector<ShakingSensorTrace> sensors);
   void run();
-  double run_seconds() const { return seconds_since(run_start_); }
-  long run_steps() const { return solver_.steps() - first_step_; }
-  const SnapshotWriter* snapshots() const { return snapshots_.get(); }
-  int checkpoints_written() const { return checkpoint_.written(); }
+  const PhaseLoop& loop() const { return loop_; }
   double end_time() const { return result_.motion_duration + result_.after_time; }
 
  private:
+  static PhaseLoopSettings loop_settings(const core::SphSettings& config, const ShakingOptions& options) {
+    return {config.output_interval, config.checkpoint_interval, options.checkpoint_file,
+            {sph_checkpoint_format, "sph-shaking", "an SPH shaking table", "[sph] / [earthquake] / [seismic]"},
+            options.stop_after_checkpoints, options.resume, options.snapshot_folder};
+  }
   void choose_crest_particles();
   void record();
+  bool close_band_when_due();
   void close_band();
   double toe_advance(const std::vector<std::size_t>& index) const;
-  void write_checkpoint();
-  void read_checkpoint();
+  void write_bookkeeping(CheckpointWriter& writer) const;
+  void read_bookkeeping(CheckpointReader& reader);
 
   const core::Section& section_;
   const core::SphSettings& config_;
@@ -172,14 +169,10 @@ class ShakingPhase {
   SphSolver<2>& solver_;
   const TableClock& table_;
   ShakingResult& result_;
-  AnalysisCheckpoint checkpoint_;
-  bool resuming_;
-  std::unique_ptr<SnapshotWriter> snapshots_;
   std::vector<std::int64_t> crest_ids_;
   std::vector<double> strain_at_band_start_;  // by id
-  double next_output_ = 0.0, next_band_ = 0.0, next_checkpoint_ = 0.0;
-  Clock::time_point run_start_;
-  long first_step_ = 0;
+  double next_band_ = 0.0;
+  PhaseLoop loop_;
 };
 
 void ShakingPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> models,
@@ -191,13 +184,10 @@ void ShakingPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> models,
   result_.crest_x = face.crest.x;
   result_.crest_y = face.crest.y;
   result_.initial_toe = face.toe.x;
-  if (!options_.snapshot_folder.empty()) snapshots_ = std::make_unique<SnapshotWriter>(options_.snapshot_folder);
-  next_output_ = config_.output_interval;
   next_band_ = result_.failure_interval;
-  next_checkpoint_ = config_.checkpoint_interval;
-  if (resuming_) {
+  if (loop_.resuming()) {
     solver_.attach_moving_box([this](double t) { return table_.displacement(t); });
-    read_checkpoint();
+    loop_.read_checkpoint();
     choose_crest_particles();
     result_.resumed_from = solver_.time();
   } else {
@@ -209,7 +199,7 @@ void ShakingPhase::begin(std::vector<std::unique_ptr<ConstitutiveModel>> models,
     strain_at_band_start_.assign(index.size(), 0.0);
     for (std::size_t id = 0; id < index.size(); ++id)
       if (index[id] < solver_.n_soil()) strain_at_band_start_[id] = solver_.particles().plastic_shear_strain[index[id]];
-    record();
+    loop_.record();
   }
 }
 
@@ -225,27 +215,18 @@ void ShakingPhase::choose_crest_particles() {
 }
 
 void ShakingPhase::run() {
-  run_start_ = Clock::now();
-  first_step_ = solver_.steps();
-  PhaseProgress progress(options_.progress, solver_, "shaking", end_time());
-  while (solver_.time() < end_time() - 1e-12) {
-    solver_.step();
-    if (solver_.time() >= next_band_ - 1e-12) {
-      close_band();
-      next_band_ += result_.failure_interval;
-    }
-    if (solver_.time() >= next_output_ - 1e-12) {
-      record();
-      next_output_ += config_.output_interval;
-    }
-    if (config_.checkpoint_interval > 0.0 && checkpoint_.enabled() && solver_.time() >= next_checkpoint_ - 1e-12) {
-      next_checkpoint_ += config_.checkpoint_interval;
-      write_checkpoint();
-    }
-    progress.when_due();
-  }
-  if (result_.history.back().time < solver_.time()) record();
+  loop_.run("shaking", end_time(), options_.progress);
+  if (result_.history.back().time < solver_.time()) loop_.record();
   if (result_.bands.empty() || result_.bands.back().end < solver_.time() - 1e-12) close_band();
+  result_.checkpoints_written = loop_.checkpoints_written();
+}
+
+bool ShakingPhase::close_band_when_due() {
+  if (solver_.time() >= next_band_ - 1e-12) {
+    close_band();
+    next_band_ += result_.failure_interval;
+  }
+  return false;
 }
 
 // The front: the farthest moved particle on the toe side of the toe on the
@@ -294,7 +275,6 @@ void ShakingPhase::record() {
         relative_displacement(solver_, index[static_cast<std::size_t>(sensor.particle_id)], Vector<2>::Zero());
     sensor.displacement.push_back(sensor.direction == "vertical" ? moved[1] : moved[0]);
   }
-  if (snapshots_) snapshots_->write(solver_.particles(), solver_.n_soil(), solver_.time());
 }
 
 // The band of the interval now ending: who gained failure_strain or more.
@@ -322,62 +302,45 @@ void ShakingPhase::close_band() {
   result_.band_strain.push_back(std::move(gained));
 }
 
-void ShakingPhase::write_checkpoint() {
-  checkpoint_.write(
-      [&](CheckpointWriter& writer) {
-        solver_.write_state(writer);
-        writer.put(result_.loading);
-        writer.put(next_output_);
-        writer.put(next_band_);
-        writer.put(next_checkpoint_);
-        writer.put_vector(result_.history);
-        writer.put<std::uint64_t>(result_.sensors.size());
-        for (const ShakingSensorTrace& sensor : result_.sensors) {
-          writer.put<std::int64_t>(sensor.particle_id);
-          writer.put(sensor.particle_x);
-          writer.put(sensor.particle_y);
-          writer.put_vector(sensor.displacement);
-        }
-        writer.put_vector(result_.bands);
-        writer.put<std::uint64_t>(result_.band_strain.size());
-        for (const auto& strain : result_.band_strain) writer.put_vector(strain);
-        writer.put_vector(strain_at_band_start_);
-        SnapshotWriter::put_series(writer, snapshots_.get());
-      },
-      [&] { return " at t = " + std::to_string(solver_.time()) + " s"; });
-  result_.checkpoints_written = checkpoint_.written();
+void ShakingPhase::write_bookkeeping(CheckpointWriter& writer) const {
+  writer.put(result_.loading);
+  writer.put(next_band_);
+  writer.put_vector(result_.history);
+  writer.put<std::uint64_t>(result_.sensors.size());
+  for (const ShakingSensorTrace& sensor : result_.sensors) {
+    writer.put<std::int64_t>(sensor.particle_id);
+    writer.put(sensor.particle_x);
+    writer.put(sensor.particle_y);
+    writer.put_vector(sensor.displacement);
+  }
+  writer.put_vector(result_.bands);
+  writer.put<std::uint64_t>(result_.band_strain.size());
+  for (const auto& strain : result_.band_strain) writer.put_vector(strain);
+  writer.put_vector(strain_at_band_start_);
 }
 
-void ShakingPhase::read_checkpoint() {
-  CheckpointReader reader = checkpoint_.open();
-  checkpoint_.read([&] {
-    solver_.read_state(reader);
-    result_.loading = reader.get<GravityLoadingResult>();
-    next_output_ = reader.get<double>();
-    next_band_ = reader.get<double>();
-    next_checkpoint_ = reader.get<double>();
-    result_.history = reader.get_vector<ShakingHistoryRow>();
-    // The sensors are the case's (their names and points); the particles
-    // they follow and their traces are the checkpoint's.
-    if (reader.get<std::uint64_t>() != result_.sensors.size())
-      throw CheckpointError("checkpoint with another number of sensors (not the same case)");
-    for (ShakingSensorTrace& sensor : result_.sensors) {
-      sensor.particle_id = reader.get<std::int64_t>();
-      sensor.particle_x = reader.get<double>();
-      sensor.particle_y = reader.get<double>();
-      sensor.displacement = reader.get_vector<double>();
-      if (sensor.displacement.size() != result_.history.size())
-        throw CheckpointError("checkpoint with inconsistent sensor traces");
-    }
-    result_.bands = reader.get_vector<FailureBand>();
-    const auto n_bands = reader.get<std::uint64_t>();
-    if (n_bands != result_.bands.size()) throw CheckpointError("checkpoint with inconsistent failure bands");
-    result_.band_strain.clear();
-    for (std::uint64_t k = 0; k < n_bands; ++k) result_.band_strain.push_back(reader.get_vector<double>());
-    strain_at_band_start_ = reader.get_vector<double>();
-    SnapshotWriter::get_series(reader, snapshots_.get());
-    AnalysisCheckpoint::expect_end(reader);
-  });
+void ShakingPhase::read_bookkeeping(CheckpointReader& reader) {
+  result_.loading = reader.get<GravityLoadingResult>();
+  next_band_ = reader.get<double>();
+  result_.history = reader.get_vector<ShakingHistoryRow>();
+  // The sensors are the case's (their names and points); the particles
+  // they follow and their traces are the checkpoint's.
+  if (reader.get<std::uint64_t>() != result_.sensors.size())
+    throw CheckpointError("checkpoint with another number of sensors (not the same case)");
+  for (ShakingSensorTrace& sensor : result_.sensors) {
+    sensor.particle_id = reader.get<std::int64_t>();
+    sensor.particle_x = reader.get<double>();
+    sensor.particle_y = reader.get<double>();
+    sensor.displacement = reader.get_vector<double>();
+    if (sensor.displacement.size() != result_.history.size())
+      throw CheckpointError("checkpoint with inconsistent sensor traces");
+  }
+  result_.bands = reader.get_vector<FailureBand>();
+  const auto n_bands = reader.get<std::uint64_t>();
+  if (n_bands != result_.bands.size()) throw CheckpointError("checkpoint with inconsistent failure bands");
+  result_.band_strain.clear();
+  for (std::uint64_t k = 0; k < n_bands; ++k) result_.band_strain.push_back(reader.get_vector<double>());
+  strain_at_band_start_ = reader.get_vector<double>();
 }
 
 void describe_motion(ShakingResult& result, const core::EarthquakeSettings& earthquake, const TableClock& table,
@@ -439,7 +402,7 @@ void reduce_shaking(ShakingResult& result, const SphSolver<2>& solver) {
 }  // namespace
 
 ShakingResult run_shaking_table(const core::Case& study_case, const ShakingOptions& options) {
-  const core::SphSettings& config = required_sph(study_case);
+  const core::SphSettings& config = core::required_sph(study_case, "`slopelab seismic --solver sph`");
   const core::EarthquakeSettings& earthquake = required_earthquake(study_case);
   const core::SeismicSettings seismic = study_case.seismic.value_or(core::SeismicSettings{});
   const core::Section& section = study_case.section;
@@ -492,15 +455,14 @@ ShakingResult run_shaking_table(const core::Case& study_case, const ShakingOptio
   shaking.run();
 
   reduce_shaking(result, solver);
-  if (const SnapshotWriter* snapshots = shaking.snapshots()) {
+  if (const SnapshotWriter* snapshots = shaking.loop().snapshots()) {
     result.xdmf = snapshots->xdmf_path();
     result.n_snapshots = snapshots->n_snapshots();
   }
-  result.checkpoints_written = shaking.checkpoints_written();
   result.elapsed_s = seconds_since(start);
-  const double run_seconds = shaking.run_seconds();
+  const double run_seconds = shaking.loop().run_seconds();
   result.particle_steps_per_second =
-      run_seconds > 0.0 ? static_cast<double>(result.n_particles) * shaking.run_steps() / run_seconds : 0.0;
+      run_seconds > 0.0 ? static_cast<double>(result.n_particles) * shaking.loop().run_steps() / run_seconds : 0.0;
   return result;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sph/numerics/particle_generation.h"
+#include "core/required_tables.h"
 
 namespace slopelab::sph {
 
@@ -60,11 +61,7 @@ double section_sound_speed(const core::Section& section, double stiffness_scale)
 }
 
 SlopeModel build_slope_model(const core::Case& study_case) {
-  if (!study_case.sph)
-    throw core::CaseError({study_case.path +
-                           ":1:1: sph: missing required table for the SPH analysis (expected an [sph] "
-                           "table with at least dx)"});
-  const core::SphSettings& config = *study_case.sph;
+  const core::SphSettings& config = core::required_sph(study_case, "the SPH analysis");
   const core::Section& section = study_case.section;
   SlopeModel model;
   model.soil = section_particles(section, config.dx, lattice_from_name(config.lattice));

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "core/time_mapped_pore_pressure.h"
+#include "core/required_tables.h"
 #include "sph/analyses/checkpoint.h"
 #include "sph/analyses/initial_state.h"
 #include "sph/analyses/slope_model.h"
@@ -315,7 +316,7 @@ void update_bracket_ends(Bracket& bracket, const std::vector<SrmTrial>& trials) 
 
 const core::SrmSettings& required_srm(const core::Case& study_case) {
   if (!study_case.srm)
-    throw core::CaseError({study_case.path + ":1:1: srm: missing required table (expected an [srm] table)"});
+    throw core::missing_table(study_case.path, "srm", "", "an [srm] table");
   return *study_case.srm;
 }
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "core/time_mapped_pore_pressure.h"
+#include "core/required_tables.h"
 #include "sph/analyses/checkpoint.h"
 #include "sph/analyses/initial_state.h"
 #include "sph/analyses/rigid_footing.h"
@@ -61,7 +62,7 @@ double ground_level_under(const Particles<2>& particles, std::size_t n_soil, con
 
 const core::FootingSettings& required_footing(const core::Case& study_case) {
   if (!study_case.footing)
-    throw core::CaseError({study_case.path + ":1:1: footing: missing required table (expected a [footing] table)"});
+    throw core::missing_table(study_case.path, "footing", "", "a [footing] table");
   const core::FootingSettings& settings = *study_case.footing;
   if (settings.depth > 0.0 || settings.surcharge > 0.0)
     throw core::footing_error(study_case, settings.source_line, settings.depth > 0.0 ? "depth" : "surcharge",
@@ -72,11 +73,8 @@ const core::FootingSettings& required_footing(const core::Case& study_case) {
 
 // The run's case: footing.sph.dx overrides sph.dx.
 core::Case footing_run_case(const core::Case& study_case) {
+  core::required_sph(study_case, "the SPH footing");
   core::Case run_case = study_case;
-  if (!run_case.sph)
-    throw core::CaseError({study_case.path +
-                           ":1:1: sph: missing required table for the SPH footing (expected an [sph] table with at "
-                           "least dx)"});
   if (study_case.footing->sph.dx) run_case.sph->dx = *study_case.footing->sph.dx;
   return run_case;
 }

@@ -19,6 +19,7 @@
 #include <algorithm>
 
 #include "../test_support.h"
+#include "coupling/verification_report.h"
 
 using namespace slopelab::testing;
 namespace fs = std::filesystem;
@@ -221,6 +222,18 @@ TEST(Cli, VerifyQuickSuiteWritesThePublicReport) {
     EXPECT_TRUE(row["solver"] == "lem" || row["solver"] == "fem" || row["solver"] == "sph");
   }
   EXPECT_TRUE(fs::exists(out / "verification.html"));
+}
+
+// The report's numbers: fixed decimals, but never a value that is not zero
+// shown as zero.
+TEST(Cli, VerificationReportNumbersKeepTwoSignificantDigits) {
+  using slopelab::coupling::report_number;
+  EXPECT_EQ(report_number(0.015258, 4), "0.0153");
+  EXPECT_EQ(report_number(0.0010, 4), "0.0010");
+  EXPECT_EQ(report_number(2.2508e-5, 4), "2.251e-05");
+  EXPECT_EQ(report_number(-2.2508e-5, 4), "-2.251e-05");
+  EXPECT_EQ(report_number(0.0, 4), "0.0000");
+  EXPECT_EQ(report_number(nlohmann::json(), 4), "–");
 }
 
 TEST(Cli, VerifyFailsWhenACheckFails) {

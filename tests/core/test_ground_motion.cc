@@ -291,6 +291,40 @@ TEST(EarthquakeTable, ErrorsNameFileLineAndKey) {
   expect_case_message(errors[0], 13, "earthquake.pulse.amplitude", "");
 }
 
+// The shaking table's [seismic] keys: their defaults, and each value out of
+// its range named by its key and line.
+TEST(SeismicTable, ShakingTableKeysHaveDefaultsAndRangeErrors) {
+  const std::string motion = "sine = { amplitude = 0.2, frequency = 1.0, cycles = 3 }\n[seismic]\n";
+  const Case defaults = read_case_text(earthquake_case(motion), "case.toml");
+  ASSERT_TRUE(defaults.seismic);
+  EXPECT_DOUBLE_EQ(defaults.seismic->sph_after_time, 1.0);
+  EXPECT_DOUBLE_EQ(defaults.seismic->failure_interval, 1.0);
+  EXPECT_DOUBLE_EQ(defaults.seismic->failure_strain, 0.02);
+  EXPECT_TRUE(defaults.seismic->sensors.empty());
+
+  auto errors = case_errors(earthquake_case(motion + "sph_after_time = -0.5\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 15, "seismic.sph_after_time", "expected");
+  errors = case_errors(earthquake_case(motion + "sph_after_time = 150.0\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 15, "seismic.sph_after_time", "expected");
+  errors = case_errors(earthquake_case(motion + "failure_interval = 0.0\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 15, "seismic.failure_interval", "expected");
+  errors = case_errors(earthquake_case(motion + "failure_strain = 0.0\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 15, "seismic.failure_strain", "expected");
+  errors = case_errors(earthquake_case(motion + "failure_strain = \"large\"\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 15, "seismic.failure_strain", "expected");
+  errors = case_errors(earthquake_case(motion + "[[seismic.sensors]]\nname = \"crest\"\nx = 25.0\ny = 5.0\ndirection = \"up\"\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 19, "seismic.sensors[0].direction", "expected one of horizontal, vertical");
+  errors = case_errors(earthquake_case(motion + "[[seismic.sensors]]\nname = \"crest\"\ny = 5.0\n"));
+  ASSERT_EQ(errors.size(), 1u);
+  expect_case_message(errors[0], 15, "seismic.sensors[0].x", "missing required key");
+}
+
 TEST(EarthquakeTable, ABadRecordIsReportedWithTheRecordsOwnLines) {
   const fs::path record = write_record("bad.csv", "time,a\n0,0\n0.01,0.1\n0.01,0.2\n");
   const fs::path case_path = record.parent_path() / "case.toml";
