@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "../case_error_support.h"
 #include "../test_support.h"
@@ -302,27 +303,26 @@ TEST(SeismicTable, ShakingTableKeysHaveDefaultsAndRangeErrors) {
   EXPECT_DOUBLE_EQ(defaults.seismic->failure_strain, 0.02);
   EXPECT_TRUE(defaults.seismic->sensors.empty());
 
-  auto errors = case_errors(earthquake_case(motion + "sph_after_time = -0.5\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 15, "seismic.sph_after_time", "expected");
-  errors = case_errors(earthquake_case(motion + "sph_after_time = 150.0\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 15, "seismic.sph_after_time", "expected");
-  errors = case_errors(earthquake_case(motion + "failure_interval = 0.0\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 15, "seismic.failure_interval", "expected");
-  errors = case_errors(earthquake_case(motion + "failure_strain = 0.0\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 15, "seismic.failure_strain", "expected");
-  errors = case_errors(earthquake_case(motion + "failure_strain = \"large\"\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 15, "seismic.failure_strain", "expected");
-  errors = case_errors(earthquake_case(motion + "[[seismic.sensors]]\nname = \"crest\"\nx = 25.0\ny = 5.0\ndirection = \"up\"\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 19, "seismic.sensors[0].direction", "expected one of horizontal, vertical");
-  errors = case_errors(earthquake_case(motion + "[[seismic.sensors]]\nname = \"crest\"\ny = 5.0\n"));
-  ASSERT_EQ(errors.size(), 1u);
-  expect_case_message(errors[0], 15, "seismic.sensors[0].x", "missing required key");
+  struct BadValue {
+    std::string text;
+    int line;
+    std::string key, fragment;
+  };
+  const std::vector<BadValue> bad_values{
+      {"sph_after_time = -0.5\n", 15, "seismic.sph_after_time", "expected"},
+      {"sph_after_time = 150.0\n", 15, "seismic.sph_after_time", "expected"},
+      {"failure_interval = 0.0\n", 15, "seismic.failure_interval", "expected"},
+      {"failure_strain = 0.0\n", 15, "seismic.failure_strain", "expected"},
+      {"failure_strain = \"large\"\n", 15, "seismic.failure_strain", "expected"},
+      {"[[seismic.sensors]]\nname = \"crest\"\nx = 25.0\ny = 5.0\ndirection = \"up\"\n", 19,
+       "seismic.sensors[0].direction", "expected one of horizontal, vertical"},
+      {"[[seismic.sensors]]\nname = \"crest\"\ny = 5.0\n", 15, "seismic.sensors[0].x", "missing required key"},
+  };
+  for (const BadValue& bad : bad_values) {
+    const auto errors = case_errors(earthquake_case(motion + bad.text));
+    ASSERT_EQ(errors.size(), 1u) << bad.text;
+    expect_case_message(errors[0], bad.line, bad.key, bad.fragment);
+  }
 }
 
 TEST(EarthquakeTable, ABadRecordIsReportedWithTheRecordsOwnLines) {
