@@ -45,6 +45,7 @@ void print_results(const core::Case& study_case, const coupling::SeismicRun& run
                   << method.jibson.lower * 100.0 << "-" << method.jibson.upper * 100.0 << ")";
     }
     std::cout << "\n";
+    for (const std::string& warning : yield.warnings) std::cout << "    warning: " << warning << "\n";
   }
   std::cout << "  " << std::setprecision(2) << result.elapsed_s << " s\n";
   std::cout << "Results in " << folder << "/ (summary.json, yield_trials.csv"

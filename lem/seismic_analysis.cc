@@ -101,6 +101,7 @@ nlohmann::json to_json(const SeismicAnalysisResult& result, const core::Case& c)
                          {"yield_coefficient", yield.coefficient},
                          {"searches", yield.trials.size()}};
     if (yield.status != YieldAcceleration::Status::given) entry["static_fos"] = yield.static_fos;
+    entry["warnings"] = yield.warnings;
     nlohmann::json trials = nlohmann::json::array();
     for (const YieldTrial& trial : yield.trials) trials.push_back({trial.coefficient, trial.fos});
     entry["trials_k_fos"] = trials;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace slopelab::lem {
 
@@ -26,6 +27,8 @@ class CoefficientSearch {
                                " at the seismic coefficient k = " + std::to_string(coefficient) +
                                " (expected a search that finds a surface for every k up to k_y)");
     const YieldTrial trial{coefficient, critical.fos};
+    note_rise(trial, result);
+    for (const std::string& warning : analysis.warnings) add_once(result.warnings, warning);
     result.trials.push_back(trial);
     if (result.trials.size() == 1 || std::abs(critical.fos - 1.0) < std::abs(result.surface.fos - 1.0)) {
       result.surface = critical;
@@ -35,7 +38,33 @@ class CoefficientSearch {
   }
 
  private:
+  static void add_once(std::vector<std::string>& warnings, const std::string& warning) {
+    if (std::find(warnings.begin(), warnings.end(), warning) == warnings.end()) warnings.push_back(warning);
+  }
+  // The FOS of the critical surface cannot rise with k: a larger k adds
+  // to every surface's driving force and none to its resistance (Bishop's
+  // normal forces do not see it), and the set of surfaces searched is the
+  // same. A rise means the search missed the critical surface of the
+  // larger k — a grid, radius range or section end too tight for it, or
+  // surfaces the method could not solve there.
+  void note_rise(const YieldTrial& trial, YieldAcceleration& result) {
+    if (rise_reported_) return;
+    for (const YieldTrial& earlier : result.trials)
+      if (earlier.coefficient < trial.coefficient && trial.fos > earlier.fos + rise_tolerance) {
+        std::ostringstream warning;
+        warning << result.method << ": the FOS rises with k, from " << earlier.fos << " at k = " << earlier.coefficient
+                << " to " << trial.fos << " at k = " << trial.coefficient
+                << "; the search did not find the critical surface of the larger k (a grid, radius range or "
+                   "section too small for it, or surfaces the method could not solve there), so k_y is not reliable";
+        result.warnings.push_back(warning.str());
+        rise_reported_ = true;
+        return;
+      }
+  }
+  static constexpr double rise_tolerance = 1e-3;  // of the FOS: the searches' own precision
+
   core::Case case_;
+  bool rise_reported_ = false;  // the first rise only
   const core::PorePressureField& water_;
 };
 

@@ -32,6 +32,10 @@ struct YieldAcceleration {
   CriticalSurface surface;   // the critical surface at the trial closest to FOS = 1
   double surface_coefficient = 0.0;  // the k of that trial
   std::vector<YieldTrial> trials;  // every search, in the order run
+  // What makes k_y doubtful: an FOS that rises with k (the critical surface
+  // of a larger k is outside the search), or a warning of a trial's search
+  // (m_alpha), each once.
+  std::vector<std::string> warnings;
 };
 
 // One result per method of [lem], in its order. Throws NoAdmissibleCircle

@@ -190,6 +190,7 @@ surface = [[20.0, 0.0], [)" + std::to_string(plane_top_x) + ", 10.0]]\n";
     EXPECT_NEAR(result.surface.fos, 1.0, 1e-3) << result.method;
     EXPECT_GT(result.static_fos, 1.0);
     EXPECT_GT(result.trials.size(), 10u);
+    EXPECT_TRUE(result.warnings.empty()) << result.warnings.front();
   }
 }
 
@@ -219,6 +220,34 @@ grid = { x = [20, 35], y = [12, 30], nx = 5, ny = 5, radii = 5 }
   const auto strong = find_yield_accelerations(core::read_case_text(slope(500.0), "strong.toml"), dry, 1e-3, 0.3);
   EXPECT_EQ(strong.at(0).status, YieldAcceleration::Status::above_maximum);
   EXPECT_EQ(strong[0].coefficient, 0.3);
+}
+
+// A section too short behind the crest for the deep surfaces of a large k:
+// the critical circle of k = 0.8 and more would leave through the section's
+// end, so the searched minimum rises with k and the bracketing would report
+// k_y > 1 (the FOS at k = 1 is well above 1). The rise is reported.
+TEST(YieldAcceleration, AnFosThatRisesWithKIsReported) {
+  const std::string text = R"([[materials]]
+name = "soil"
+unit_weight = 16.48
+cohesion = 1.5
+friction_angle = 22.56
+[geometry]
+surface = [[0.0, 0.5], [0.4, 0.5], [0.9, 0.0005], [1.0, 0.0005]]
+base = 0.0
+[[geometry.layers]]
+material = "soil"
+[lem]
+methods = ["spencer"]
+[lem.search]
+grid = { x = [0.3, 1.3], y = [0.55, 1.6], nx = 10, ny = 10, radii = 10 }
+)";
+  const core::Dry dry;
+  const auto results = find_yield_accelerations(core::read_case_text(text, "short.toml"), dry, 1e-3, 1.0);
+  ASSERT_EQ(results.size(), 1u);
+  ASSERT_FALSE(results[0].warnings.empty());
+  EXPECT_NE(results[0].warnings[0].find("spencer: the FOS rises with k"), std::string::npos) << results[0].warnings[0];
+  EXPECT_NE(results[0].warnings[0].find("k_y is not reliable"), std::string::npos) << results[0].warnings[0];
 }
 
 }  // namespace
