@@ -69,7 +69,7 @@ std::vector<KeySpec> srm_schema_keys() {
   std::vector<KeySpec> keys{
       key("srm", K::table, "Strength reduction (slopelab srm): c / F and atan(tan(phi) / F) for every material, F bracketed then bisected; a trial fails when the solver cannot find equilibrium."),
       fallback(range(key("srm.fos_tolerance", K::number, "Bisection stops when the bracket [stable F, failing F] is narrower than this."), 1e-4, true, 0.5, true), 0.01),
-      fallback_text(key("srm.bracket", K::number_pair, "First two trial factors [F_low, F_high], 0 < F_low < F_high; each end is moved (F_low / 1.5, F_high * 1.5) until F_low is stable and F_high fails."), "[1.0, 2.0]"),
+      fallback_text(key("srm.bracket", K::number_pair, "First two trial factors [F_low, F_high], 0 < F_low < F_high; each end is moved (F_low / 1.5, F_high * 1.5) until F_low is stable and F_high fails. When absent, slopelab srm, compare and study start from [FOS / 1.2, 1.2 FOS] around the LEM FOS of the same section and water ([lem], Bishop or its first method), from which the FE and SPH FOS rarely differ by 20 %; without [lem], or when the LEM finds no slip surface, [1.0, 2.0]."), "[1.0, 2.0]"),
       fallback(range(key("srm.max_trials", K::integer, "Most trial factors evaluated (bracketing and bisection together); more is an error."), 2.0, true, 200.0, true), 40),
   };
   for (auto&& spec : fem_solver_keys("srm.fem", "strength reduction")) keys.push_back(spec);
@@ -131,7 +131,7 @@ std::optional<SrmSettings> read_srm(const TableReader& top) {
         table->error("bracket", "F_low = " + format_number(bracket->first) +
                                     " is not a strength factor (expected 0 < F_low < F_high)");
       else
-        srm.bracket = *bracket;
+        srm.bracket = *bracket, srm.bracket_given = true;
     }
   }
   srm.max_trials = static_cast<int>(table->integer("max_trials").value_or(srm.max_trials));

@@ -61,6 +61,8 @@ struct SrmSettings {
 
   double fos_tolerance = declared_number("srm.fos_tolerance");                       // bisect until the bracket is this narrow
   std::pair<double, double> bracket = declared_pair("srm.bracket");       // first trial factors (stable, failing)
+  bool bracket_given = false;  // srm.bracket in the case (else the caller may start from the LEM FOS)
+  std::string bracket_source = "srm.bracket";  // where `bracket` came from, for the summary
   int max_trials = declared_integer("srm.max_trials");                               // trial factors in all
   FemSolverSettings fem;
   SphSrmSettings sph;

@@ -16,6 +16,7 @@
 #include "core/output.h"
 #include "core/section_json.h"
 #include "coupling/runout_run.h"
+#include "coupling/srm_run.h"
 #include "coupling/seepage_field_archive.h"
 #include "core/time_mapped_pore_pressure.h"
 #include "core/required_tables.h"
@@ -328,8 +329,10 @@ SrmPoint strength_reduction_at(const core::Case& study_case, const fem::SeepageP
   point.solver = solver;
   point.time = time;
   try {
+    // The bracket around the LEM FOS at this time when the case gives none.
+    const core::Case started = with_starting_bracket(study_case, water, time);
     if (solver == "sph") {
-      core::Case at_time = study_case;
+      core::Case at_time = started;
       at_time.srm->sph.water_time = time;
       // Not owned: the field outlives the analysis (it is the caller's).
       const std::shared_ptr<const core::PorePressureField> field(&water, [](const core::PorePressureField*) {});
@@ -337,7 +340,7 @@ SrmPoint strength_reduction_at(const core::Case& study_case, const fem::SeepageP
     } else {
       fem::SrmOptions srm_options;
       srm_options.time = time;
-      keep_srm_result(fem::run_strength_reduction(study_case, water, srm_options), point);
+      keep_srm_result(fem::run_strength_reduction(started, water, srm_options), point);
     }
   } catch (const fem::StrengthReductionFailure& error) {
     point.failure = error.what();

@@ -20,6 +20,75 @@ namespace slopelab::coupling {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// Bishop's surface, else the first method's with a FOS (as the slip-line
+// comparison chooses); null when none.
+const lem::CriticalSurface* bishop_or_first(const std::vector<lem::CriticalSurface>& critical) {
+  const lem::CriticalSurface* chosen = nullptr;
+  for (const auto& surface : critical)
+    if (surface.fos > 0.0 && (!chosen || surface.method == "bishop")) chosen = &surface;
+  return chosen;
+}
+
+// The LEM surface the search starts from: the caller's, else a fresh search.
+struct LemStart {
+  lem::LemAnalysisResult searched;
+  const lem::CriticalSurface* critical = nullptr;
+  std::string failure;  // why there is none
+};
+
+LemStart lem_start(const core::Case& study_case, const core::PorePressureField& water, std::optional<double> time,
+                   const lem::CriticalSurface* given) {
+  LemStart start;
+  if (given && given->fos > 0.0) {
+    start.critical = given;
+    return start;
+  }
+  if (!study_case.lem) {
+    start.failure = "no [lem] table";
+    return start;
+  }
+  try {
+    start.searched = lem::run_lem_analysis(study_case, water, time);
+  } catch (const lem::NoAdmissibleCircle& error) {
+    start.failure = std::string("the LEM found no slip surface (") + error.what() + ")";
+    return start;
+  }
+  start.critical = bishop_or_first(start.searched.critical);
+  if (!start.critical) start.failure = "the LEM found no slip surface";
+  return start;
+}
+
+// The progress line of a bracket the case did not give.
+std::string starting_bracket_line(const core::SrmSettings& srm) {
+  std::ostringstream line;
+  line << std::setprecision(4) << "starting bracket [" << srm.bracket.first << ", " << srm.bracket.second
+       << "]: " << srm.bracket_source;
+  return line.str();
+}
+
+}  // namespace
+
+core::Case with_starting_bracket(const core::Case& study_case, const core::PorePressureField& water,
+                                 std::optional<double> time, const lem::CriticalSurface* lem_critical) {
+  core::Case started = study_case;
+  core::SrmSettings& srm = *started.srm;
+  if (srm.bracket_given) return started;
+  constexpr double width = 1.2;
+  const LemStart lem = lem_start(study_case, water, time, lem_critical);
+  std::ostringstream source;
+  if (lem.critical) {
+    srm.bracket = {lem.critical->fos / width, lem.critical->fos * width};
+    source << "LEM " << lem.critical->method << " FOS " << std::setprecision(4) << lem.critical->fos
+           << " / 1.2 and x 1.2 (no srm.bracket)";
+  } else {
+    source << "the default (no srm.bracket; " << lem.failure << ")";
+  }
+  srm.bracket_source = source.str();
+  return started;
+}
+
 nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water, const fs::path& folder,
                            const RunSettings& run, const lem::CriticalSurface* lem_critical) {
   fs::create_directories(folder);
@@ -41,9 +110,12 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water
     srm_options.trials_changed = [&folder](const std::vector<fem::SrmTrial>& trials) {
       core::write_file_atomically(folder / "srm_trials.csv", fem::srm_trials_csv(trials));
     };
-  const fem::SrmResult result = fem::run_strength_reduction(study_case, *water, srm_options);
+  const core::Case started = with_starting_bracket(study_case, *water, std::nullopt, lem_critical);
+  if (srm_options.progress && !study_case.srm->bracket_given)
+    std::cout << "  " << starting_bracket_line(*started.srm) << "\n";
+  const fem::SrmResult result = fem::run_strength_reduction(started, *water, srm_options);
   nlohmann::json summary = core::summary_header("srm", study_case.path, study_case.title, study_case.input_json);
-  summary["srm"] = fem::srm_summary_json(study_case, result);
+  summary["srm"] = fem::srm_summary_json(started, result);
   // The LEM search is serial and only the writing rank reports it: the
   // other ranks skip it rather than each repeating it.
   summary["srm"]["lem_comparison"] =
@@ -79,9 +151,12 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const WaterField& water
     srm_options.trials_changed = [&folder](const std::vector<sph::SrmTrial>& trials) {
       core::write_file_atomically(folder / "trials.csv", sph::srm_trials_csv(trials));
     };
-  const sph::SrmResult result = sph::run_strength_reduction(study_case, water.field_if_wet(), srm_options);
+  const core::Case started = with_starting_bracket(study_case, *water, std::nullopt, lem_critical);
+  if (srm_options.progress && !study_case.srm->bracket_given)
+    srm_options.progress(starting_bracket_line(*started.srm));
+  const sph::SrmResult result = sph::run_strength_reduction(started, water.field_if_wet(), srm_options);
   nlohmann::json summary = core::summary_header("srm", study_case.path, study_case.title, study_case.input_json);
-  summary["srm"] = sph::srm_summary_json(study_case, result);
+  summary["srm"] = sph::srm_summary_json(started, result);
   if (!study_case.loads.empty())
     summary["srm"]["warnings"].push_back("surface loads are not applied by the SPH strength reduction");
   summary["srm"]["lem_comparison"] =

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 
 #include "core/case.h"
 #include "coupling/pore_pressure_source.h"
@@ -13,10 +14,23 @@
 
 namespace slopelab::coupling {
 
+// The case as the strength reduction starts it: srm.bracket when the case
+// gives one; else [FOS / 1.2, 1.2 FOS] around the LEM FOS of the same
+// section and water at `time` (Bishop, or the first method of [lem]:
+// `lem_critical` when the caller has searched already, else a fresh
+// search); else the declared default. srm.bracket_source says which. The
+// FE lower end is a gravity loading from zero stress that must be stable,
+// and every factor between it and the FOS costs strength increments: a
+// bracket close to the FOS saves both (docs/fem-srm.md).
+core::Case with_starting_bracket(const core::Case& study_case, const core::PorePressureField& water,
+                                 std::optional<double> time = std::nullopt,
+                                 const lem::CriticalSurface* lem_critical = nullptr);
+
 // Runs the FE strength reduction (fem/mechanics/strength_reduction.h) and writes
 // summary.json, srm_trials.csv (after every trial: a killed search leaves
 // it readable), slip_line.csv and the VTU fields into `folder`; returns the
-// summary. The slip line is compared with `lem_critical` when given (a
+// summary; the search starts from with_starting_bracket. The slip line is
+// compared with `lem_critical` when given (a
 // caller that has searched already, as `compare` has), else with the
 // critical circle of a fresh LEM search when the case has [lem]. With
 // run.checkpoint it writes folder/srm_checkpoint.bin after every trial;

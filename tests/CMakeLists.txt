@@ -42,7 +42,7 @@ if(fem_tests)
 endif()
 slopelab_test(test_lem unit lem/test_methods.cc lem/test_slices.cc lem/test_noncircular.cc lem/test_probabilistic_lem.cc lem/test_seismic.cc)
 slopelab_test(test_lem_verification integration lem/test_verification.cc)
-slopelab_test(test_coupling unit coupling/test_slip_comparison.cc coupling/test_rainfall_study.cc
+slopelab_test(test_coupling unit coupling/test_slip_comparison.cc coupling/test_rainfall_study.cc coupling/test_srm_bracket.cc
   coupling/test_verification.cc)
 slopelab_test(test_cli integration app/test_cli.cc)
 slopelab_test(test_compare integration app/test_compare.cc)

@@ -13,7 +13,7 @@ target_link_libraries(bench_seepage PRIVATE slopelab_fem benchmark::benchmark)
 target_compile_definitions(bench_seepage PRIVATE SLOPELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_fem_srm bench_fem_srm.cc)
-target_link_libraries(bench_fem_srm PRIVATE slopelab_fem benchmark::benchmark)
+target_link_libraries(bench_fem_srm PRIVATE slopelab_coupling_fe benchmark::benchmark)
 target_compile_definitions(bench_fem_srm PRIVATE SLOPELAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Whole-process start-up of the two executables (docs/performance.md).

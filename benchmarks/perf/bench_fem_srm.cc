@@ -1,17 +1,19 @@
 // FE elasto-plastic throughput: Griffiths & Lane (1999) example 1
 // by FE strength reduction (benchmarks/verification/griffiths-lane-1, target
-// < 60 s serial) and the CI strip footing (undrained, B-bar), reported as
+// ≤ 20 s serial) and the CI strip footing (undrained, B-bar), reported as
 // DOFs × Newton iterations per second — the rate that sets the cost of a
-// trial, whatever the number of trials.
+// trial, whatever the number of trials; and the two-layer cut of
+// benchmarks/perf/two-layer-cut.toml.
 //
-//   build-fem/benchmarks/perf/bench_fem_srm --benchmark_counters_tabular=true
-//   (--benchmark_filter=GriffithsLane/2000 for one mesh)
+//   OMP_NUM_THREADS=1 build/benchmarks/perf/bench_fem_srm --benchmark_counters_tabular=true
+//   (--benchmark_filter=GriffithsLane/2000 for one mesh, TwoLayerCut for the cut)
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "core/case.h"
 #include "core/dry.h"
+#include "coupling/srm_run.h"
 #include "fem/mpi_session.h"
 #include "fem/mechanics/strength_reduction.h"
 #include "fem/mechanics/strip_footing.h"
@@ -45,6 +47,21 @@ void GriffithsLane(benchmark::State& state) {
   state.counters["trials"] = static_cast<double>(result.trials.size());
 }
 BENCHMARK(GriffithsLane)->Arg(0)->Arg(2000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
+// The 12 m two-layer cut of benchmarks/perf/two-layer-cut.toml (1 m mesh,
+// 48 074 DOFs) as `slopelab srm` runs it: range(0) = 0 starts around the
+// LEM FOS (the case gives no bracket), 1 from srm.bracket = [0.8, 2.5].
+void TwoLayerCut(benchmark::State& state) {
+  core::Case study_case = core::read_case(std::string(SLOPELAB_SOURCE_DIR) + "/benchmarks/perf/two-layer-cut.toml");
+  const core::Dry dry;
+  if (state.range(0) == 1) study_case.srm->bracket = {0.8, 2.5}, study_case.srm->bracket_given = true;
+  fem::SrmResult result;
+  for (auto _ : state) result = fem::run_strength_reduction(coupling::with_starting_bracket(study_case, dry), dry, {});
+  report(state, result.n_dofs, result.newton_iterations, result.elapsed_s);
+  state.counters["fos"] = result.fos;
+  state.counters["trials"] = static_cast<double>(result.trials.size());
+}
+BENCHMARK(TwoLayerCut)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // The CI set-up of tests/fem/test_strip_footing.cc: undrained rough footing,
 // 2 m triangles, three edge refinements, B-bar, 24 settlement steps.

@@ -456,6 +456,11 @@ class DistributedElastoplastic final : public ElastoplasticSolver::Impl {
   unsigned n_ranks() const override { return dealii::Utilities::MPI::n_mpi_processes(communicator); }
   std::string linear_solver_name() const override { return solver_type; }
 
+  double increment_displacement() const override {
+    Vector difference = solution;
+    difference -= committed_solution;
+    return difference.linfty_norm();
+  }
   double max_displacement(bool last_iterate) const override {
     ghosted = last_iterate ? solution : committed_solution;
     const dealii::Quadrature<2> nodes(fe.base_element(0).get_unit_support_points());

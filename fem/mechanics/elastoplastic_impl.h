@@ -143,6 +143,9 @@ struct ElastoplasticSolver::Impl {
   virtual unsigned n_ranks() const = 0;
   virtual std::string linear_solver_name() const = 0;
   virtual double max_displacement(bool last_iterate) const = 0;
+  // max |iterate − committed| over the DoFs: how far the increment has
+  // moved the body so far (all ranks).
+  virtual double increment_displacement() const = 0;
   virtual core::Point displacement_at(const core::Point& point) const = 0;
   virtual std::vector<QuadraturePointState> quadrature_states(bool last_iterate) const = 0;
   virtual std::vector<NodalDisplacement> nodal_displacements(bool failed_increment) const = 0;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fem/mechanics/elastoplastic_impl.h"
+#include "fem/mechanics/increment_verdict.h"
 #include "fem/mechanics/elastoplastic_kernel.h"
 
 namespace slopelab::fem {
@@ -62,7 +63,9 @@ bool restart_anderson(const IncrementLog& log, unsigned anderson_depth) {
 // has stayed at least half the force scale for three iterations after the
 // fifth: the out-of-balance force is as large as the load itself, which is
 // a mechanism, not slow convergence (Griffiths & Lane 1999 read the
-// non-convergence as collapse).
+// non-convergence as collapse). With setup.verdict_only (the strength
+// reduction) an increment also stops when its motion runs away
+// (fem/mechanics/increment_verdict.h).
 //
 // The iterations (settings.iteration):
 //  - "newton": Newton's method with the consistent tangent and a
@@ -107,10 +110,15 @@ IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target,
     const double scale = force_scale(target.gravity);
     log.relative_residual = norm / scale;
     log.residual_history.push_back(log.relative_residual);
+    log.displacement_history.push_back(increment_displacement());
     log.iterations = iteration;
     if (!std::isfinite(norm) || !trial_admissible) return log;
     if (log.relative_residual <= tolerance) {
       log.converged = true;
+      return log;
+    }
+    if (setup.verdict_only && increment_running_away(log, tolerance)) {
+      log.running_away = true;
       return log;
     }
     if (iteration == max_iterations) return log;
@@ -314,7 +322,8 @@ LoadPathResult ElastoplasticSolver::Impl::follow_path(int n_increments,
       why << "no equilibrium at gravity factor " << point.load.gravity << ", settlement " << point.load.settlement
           << " m, strength factor " << point.strength_factor << ": Newton "
           << (trial_admissible ? "" : "(stress update failed) ") << "did not converge in " << log.iterations
-          << " iterations (relative residual " << log.relative_residual << ") at the smallest increment ("
+          << " iterations (relative residual " << log.relative_residual
+          << (log.running_away ? ", the motion running away" : "") << ") at the smallest increment ("
           << max_cutbacks << " cut-backs)";
       result.failure = why.str();
       result.reached = committed_load;

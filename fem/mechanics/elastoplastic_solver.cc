@@ -124,6 +124,13 @@ class ReusableUmfpack {
     // solve, and Newton corrects the step anyway (−12 % run time on Griffiths
     // & Lane; METIS ordering was measured slower than the default AMD here).
     control_[UMFPACK_IRSTEP] = 0;
+    // The symmetric strategy (AMD on A + Aᵀ, diagonal pivots preferred):
+    // the pattern of an FE stiffness is symmetric and only the values of a
+    // non-associated tangent are not, so the column ordering and pivot
+    // search of the unsymmetric strategy are wasted. Measured (serial):
+    // Griffiths & Lane example 1 at 1.5 m 16.8 → 13.8 s, the two-layer cut
+    // at 2 m 22.2 → 18.7 s, the same iterations and FOS.
+    control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
   }
   ~ReusableUmfpack() {
     if (numeric_) umfpack_dl_free_numeric(&numeric_);
@@ -521,6 +528,11 @@ class SerialElastoplastic final : public ElastoplasticSolver::Impl {
   unsigned n_ranks() const override { return 1; }
   std::string linear_solver_name() const override { return "UMFPACK"; }
 
+  double increment_displacement() const override {
+    dealii::Vector<double> difference = solution;
+    difference -= committed_solution;
+    return difference.linfty_norm();
+  }
   double max_displacement(bool last_iterate) const override {
     const dealii::Vector<double>& u = last_iterate ? solution : committed_solution;
     const dealii::Quadrature<2> nodes(fe.base_element(0).get_unit_support_points());

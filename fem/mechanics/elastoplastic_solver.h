@@ -39,6 +39,10 @@ struct IncrementLog {
   int elastic_iterations = 0;      // of `iterations`, those with the elastic matrix
   double relative_residual = 0.0;  // ‖R‖ / ‖F_ext‖ at the last iteration
   std::vector<double> residual_history;  // ‖R‖ / ‖F_ext‖ per iteration
+  // max |u − u_committed| over the DoFs (m) at each iteration of
+  // residual_history: the motion of the increment so far.
+  std::vector<double> displacement_history;
+  bool running_away = false;   // stopped by increment_running_away (fem/mechanics/increment_verdict.h)
 };
 
 struct LoadPathResult {
@@ -96,6 +100,13 @@ struct ElastoplasticSetup {
   std::vector<core::Point> side_points;            // extra mesh vertices on the sides
   double body_force_scale = 1.0;                   // 0: weightless soil (footing factors N_c, N_q)
   std::vector<RefinementZone> refinements;         // applied in order after meshing
+  // The strength reduction, which needs each trial's verdict, not the last
+  // iterate of a collapse: an increment whose motion runs away fails
+  // without using up max_iterations (fem/mechanics/increment_verdict.h).
+  // (Giving up halvable gravity increments as hopeless, as strength ones
+  // are, was measured and dropped: on ACADS 1(a) and the two-layer cut of
+  // docs/performance.md it gained nothing.)
+  bool verdict_only = false;
   // Tests (--inject-nan): the committed displacement gets a NaN after this
   // many converged increments (core/non_finite_state.h).
   core::NanInjection nan_injection;

@@ -47,9 +47,12 @@ nlohmann::json srm_summary_json(const core::Case& study_case, const SrmResult& r
           {"stable_factor", result.stable_factor},
           {"failing_factor", result.failing_factor},
           {"fos_tolerance", settings.fos_tolerance},
+          {"start_bracket", {settings.bracket.first, settings.bracket.second}},
+          {"start_bracket_source", settings.bracket_source},
           {"failure_criterion",
            "Newton non-convergence within srm.fem.max_iterations = " + std::to_string(settings.fem.max_iterations) +
-               " at the smallest increment: a strength increment of at most srm.fos_tolerance / 2 for the trials "
+               " (or sooner, once the increment's motion has grown by 10 % at each of 8 iterations with the "
+               "residual above 10 x srm.fem.newton_tolerance: running away) at the smallest increment: a strength increment of at most srm.fos_tolerance / 2 for the trials "
                "continued from the highest stable factor; for the trials under gravity from zero stress that find "
                "the lower bracket end, the smallest gravity increment (" +
                std::to_string(settings.fem.max_cutbacks) + " cut-backs of " +

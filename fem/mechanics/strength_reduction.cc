@@ -48,6 +48,7 @@ class TrialRunner {
     setup.water_unit_weight = study_case.water.unit_weight;
     setup.time = options.time;
     setup.nan_injection = options.nan_injection;
+    setup.verdict_only = true;
     solver_ = std::make_unique<ElastoplasticSolver>(study_case.section, setup);
     section_ = &study_case.section;
   }

@@ -99,6 +99,7 @@ nlohmann::json srm_summary_json(const core::Case& study_case, const SrmResult& r
           {"failing_factor", result.failing_factor},
           {"bracket", {result.stable_factor, result.failing_factor}},
           {"start_bracket", {settings.bracket.first, settings.bracket.second}},
+          {"start_bracket_source", settings.bracket_source},
           {"fos_tolerance", settings.fos_tolerance},
           {"failure_criterion", criterion_text(c)},
           {"criterion",
