@@ -246,15 +246,20 @@ SlipComparison compare_slip_surfaces(const core::Section& section,
                       [&](double x, double y) { return distance_to(lem_surface, x, y); });
 }
 
+const lem::CriticalSurface* bishop_or_first(const std::vector<lem::CriticalSurface>& critical) {
+  const lem::CriticalSurface* chosen = nullptr;
+  for (const auto& surface : critical)
+    if (surface.fos > 0.0 && (!chosen || surface.method == "bishop")) chosen = &surface;
+  return chosen;
+}
+
 nlohmann::json compare_slip_line_with_lem(const core::Case& study_case, const core::PorePressureField& water,
                                           double fos, const std::vector<core::Point>& slip_line,
                                           const std::string& solver, const lem::CriticalSurface* given) {
   if (!study_case.lem) return {{"status", "no [lem] table: no LEM circle to compare with"}};
   lem::LemAnalysisResult lem_result;
   if (!given) lem_result = lem::run_lem_analysis(study_case, water);
-  const lem::CriticalSurface* chosen = given && given->fos > 0.0 ? given : nullptr;
-  for (const auto& critical : lem_result.critical)
-    if (critical.fos > 0.0 && (!chosen || critical.method == "bishop")) chosen = &critical;
+  const lem::CriticalSurface* chosen = given && given->fos > 0.0 ? given : bishop_or_first(lem_result.critical);
   if (!chosen) return {{"status", "the LEM found no admissible slip surface"}};
   nlohmann::json comparison{{"method", chosen->method},
                             {"lem_fos", chosen->fos},

@@ -55,6 +55,10 @@ SlipComparison compare_slip_surfaces(const core::Section& section,
                                      const std::vector<core::Point>& slip_line,
                                      const std::vector<core::Point>& lem_surface);
 
+// The LEM surface a strength reduction is compared with and started from:
+// Bishop's, else the first method's with a FOS; null when none.
+const lem::CriticalSurface* bishop_or_first(const std::vector<lem::CriticalSurface>& critical);
+
 // A strength reduction's slip line (FOS `fos`, found by `solver`: "fem" or
 // "sph") against the LEM's Bishop circle, or its first method's: `given`
 // when the caller has searched already, else a fresh search with `water`.

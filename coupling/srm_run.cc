@@ -22,15 +22,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bishop's surface, else the first method's with a FOS (as the slip-line
-// comparison chooses); null when none.
-const lem::CriticalSurface* bishop_or_first(const std::vector<lem::CriticalSurface>& critical) {
-  const lem::CriticalSurface* chosen = nullptr;
-  for (const auto& surface : critical)
-    if (surface.fos > 0.0 && (!chosen || surface.method == "bishop")) chosen = &surface;
-  return chosen;
-}
-
 // The LEM surface the search starts from: the caller's, else a fresh search.
 struct LemStart {
   lem::LemAnalysisResult searched;

@@ -30,9 +30,9 @@ core::Case with_starting_bracket(const core::Case& study_case, const core::PoreP
 // summary.json, srm_trials.csv (after every trial: a killed search leaves
 // it readable), slip_line.csv and the VTU fields into `folder`; returns the
 // summary; the search starts from with_starting_bracket. The slip line is
-// compared with `lem_critical` when given (a
-// caller that has searched already, as `compare` has), else with the
-// critical circle of a fresh LEM search when the case has [lem]. With
+// compared with `lem_critical` when given (a caller that has searched
+// already, as `compare` has), else with the critical circle of a fresh LEM
+// search when the case has [lem]. With
 // run.checkpoint it writes folder/srm_checkpoint.bin after every trial;
 // run.resume continues from it when it exists.
 nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water,
