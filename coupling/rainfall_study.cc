@@ -330,13 +330,12 @@ SrmPoint strength_reduction_at(const core::Case& study_case, const fem::SeepageP
   point.time = time;
   try {
     // The bracket around the LEM FOS at this time when the case gives none.
-    const core::Case started = with_starting_bracket(study_case, water, time);
+    core::Case started = with_starting_bracket(study_case, water, time).study_case;
     if (solver == "sph") {
-      core::Case at_time = started;
-      at_time.srm->sph.water_time = time;
+      started.srm->sph.water_time = time;
       // Not owned: the field outlives the analysis (it is the caller's).
       const std::shared_ptr<const core::PorePressureField> field(&water, [](const core::PorePressureField*) {});
-      keep_srm_result(sph::run_strength_reduction(at_time, field), point);
+      keep_srm_result(sph::run_strength_reduction(started, field), point);
     } else {
       fem::SrmOptions srm_options;
       srm_options.time = time;

@@ -24,7 +24,7 @@ namespace {
 
 // The LEM surface the search starts from: the caller's, else a fresh search.
 struct LemStart {
-  lem::LemAnalysisResult searched;
+  std::optional<lem::CriticalSurface> searched;  // from a fresh search
   const lem::CriticalSurface* critical = nullptr;
   std::string failure;  // why there is none
 };
@@ -41,13 +41,16 @@ LemStart lem_start(const core::Case& study_case, const core::PorePressureField& 
     return start;
   }
   try {
-    start.searched = lem::run_lem_analysis(study_case, water, time);
+    const lem::LemAnalysisResult result = lem::run_lem_analysis(study_case, water, time);
+    if (const lem::CriticalSurface* chosen = bishop_or_first(result.critical)) start.searched = *chosen;
   } catch (const lem::NoAdmissibleCircle& error) {
     start.failure = std::string("the LEM found no slip surface (") + error.what() + ")";
     return start;
   }
-  start.critical = bishop_or_first(start.searched.critical);
-  if (!start.critical) start.failure = "the LEM found no slip surface";
+  if (start.searched)
+    start.critical = &*start.searched;
+  else
+    start.failure = "the LEM found no slip surface";
   return start;
 }
 
@@ -61,23 +64,24 @@ std::string starting_bracket_line(const core::SrmSettings& srm) {
 
 }  // namespace
 
-core::Case with_starting_bracket(const core::Case& study_case, const core::PorePressureField& water,
+StartedSrm with_starting_bracket(const core::Case& study_case, const core::PorePressureField& water,
                                  std::optional<double> time, const lem::CriticalSurface* lem_critical) {
-  core::Case started = study_case;
-  core::SrmSettings& srm = *started.srm;
-  if (srm.bracket_given) return started;
+  StartedSrm start{study_case, std::nullopt};
+  core::SrmSettings& srm = *start.study_case.srm;
+  if (srm.bracket_given) return start;
   constexpr double width = 1.2;
-  const LemStart lem = lem_start(study_case, water, time, lem_critical);
+  LemStart lem = lem_start(study_case, water, time, lem_critical);
   std::ostringstream source;
   if (lem.critical) {
     srm.bracket = {lem.critical->fos / width, lem.critical->fos * width};
-    source << "LEM " << lem.critical->method << " FOS " << std::setprecision(4) << lem.critical->fos
-           << " / 1.2 and x 1.2 (no srm.bracket)";
+    source << "LEM " << lem.critical->method << " FOS " << std::setprecision(4) << lem.critical->fos << " / "
+           << width << " and x " << width << " (no srm.bracket)";
   } else {
     source << "the default (no srm.bracket; " << lem.failure << ")";
   }
   srm.bracket_source = source.str();
-  return started;
+  start.lem = std::move(lem.searched);
+  return start;
 }
 
 nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water, const fs::path& folder,
@@ -101,7 +105,8 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water
     srm_options.trials_changed = [&folder](const std::vector<fem::SrmTrial>& trials) {
       core::write_file_atomically(folder / "srm_trials.csv", fem::srm_trials_csv(trials));
     };
-  const core::Case started = with_starting_bracket(study_case, *water, std::nullopt, lem_critical);
+  const StartedSrm start = with_starting_bracket(study_case, *water, std::nullopt, lem_critical);
+  const core::Case& started = start.study_case;
   if (srm_options.progress && !study_case.srm->bracket_given)
     std::cout << "  " << starting_bracket_line(*started.srm) << "\n";
   const fem::SrmResult result = fem::run_strength_reduction(started, *water, srm_options);
@@ -110,7 +115,8 @@ nlohmann::json run_fem_srm(const core::Case& study_case, const WaterField& water
   // The LEM search is serial and only the writing rank reports it: the
   // other ranks skip it rather than each repeating it.
   summary["srm"]["lem_comparison"] =
-      output_rank ? compare_slip_line_with_lem(study_case, *water, result.fos, result.slip_line, "fem", lem_critical)
+      output_rank ? compare_slip_line_with_lem(study_case, *water, result.fos, result.slip_line, "fem",
+                                                    start.surface(lem_critical))
                   : nlohmann::json{{"status", "compared on MPI rank 0"}};
   summary["section"] = core::section_json(study_case);
   core::CsvTable slip({"x", "y"});
@@ -142,7 +148,8 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const WaterField& water
     srm_options.trials_changed = [&folder](const std::vector<sph::SrmTrial>& trials) {
       core::write_file_atomically(folder / "trials.csv", sph::srm_trials_csv(trials));
     };
-  const core::Case started = with_starting_bracket(study_case, *water, std::nullopt, lem_critical);
+  const StartedSrm start = with_starting_bracket(study_case, *water, std::nullopt, lem_critical);
+  const core::Case& started = start.study_case;
   if (srm_options.progress && !study_case.srm->bracket_given)
     srm_options.progress(starting_bracket_line(*started.srm));
   const sph::SrmResult result = sph::run_strength_reduction(started, water.field_if_wet(), srm_options);
@@ -151,7 +158,8 @@ nlohmann::json run_sph_srm(const core::Case& study_case, const WaterField& water
   if (!study_case.loads.empty())
     summary["srm"]["warnings"].push_back("surface loads are not applied by the SPH strength reduction");
   summary["srm"]["lem_comparison"] =
-      output_rank ? compare_slip_line_with_lem(study_case, *water, result.fos, result.slip_band.line, "sph", lem_critical)
+      output_rank ? compare_slip_line_with_lem(study_case, *water, result.fos, result.slip_band.line, "sph",
+                                                    start.surface(lem_critical))
                   : nlohmann::json{{"status", "compared on MPI rank 0"}};  // as in run_fem_srm
   summary["section"] = core::section_json(study_case);
   core::CsvTable slip({"x", "y"});

@@ -18,11 +18,20 @@ namespace slopelab::coupling {
 // gives one; else [FOS / 1.2, 1.2 FOS] around the LEM FOS of the same
 // section and water at `time` (Bishop, or the first method of [lem]:
 // `lem_critical` when the caller has searched already, else a fresh
-// search); else the declared default. srm.bracket_source says which. The
+// search, kept for the slip-line comparison); else the declared default.
+// srm.bracket_source says which. The
 // FE lower end is a gravity loading from zero stress that must be stable,
 // and every factor between it and the FOS costs strength increments: a
 // bracket close to the FOS saves both (docs/fem-srm.md).
-core::Case with_starting_bracket(const core::Case& study_case, const core::PorePressureField& water,
+struct StartedSrm {
+  core::Case study_case;                    // with srm.bracket and srm.bracket_source set
+  std::optional<lem::CriticalSurface> lem;  // the surface of the fresh LEM search, when there was one
+  // The LEM surface to compare the slip line with: `given`, else the one searched here (null: none).
+  const lem::CriticalSurface* surface(const lem::CriticalSurface* given) const {
+    return given ? given : lem ? &*lem : nullptr;
+  }
+};
+StartedSrm with_starting_bracket(const core::Case& study_case, const core::PorePressureField& water,
                                  std::optional<double> time = std::nullopt,
                                  const lem::CriticalSurface* lem_critical = nullptr);
 

@@ -56,7 +56,7 @@ void TwoLayerCut(benchmark::State& state) {
   const core::Dry dry;
   if (state.range(0) == 1) study_case.srm->bracket = {0.8, 2.5}, study_case.srm->bracket_given = true;
   fem::SrmResult result;
-  for (auto _ : state) result = fem::run_strength_reduction(coupling::with_starting_bracket(study_case, dry), dry, {});
+  for (auto _ : state) result = fem::run_strength_reduction(coupling::with_starting_bracket(study_case, dry).study_case, dry, {});
   report(state, result.n_dofs, result.newton_iterations, result.elapsed_s);
   state.counters["fos"] = result.fos;
   state.counters["trials"] = static_cast<double>(result.trials.size());

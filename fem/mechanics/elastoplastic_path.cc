@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "fem/mechanics/elastoplastic_impl.h"
-#include "fem/mechanics/increment_verdict.h"
 #include "fem/mechanics/elastoplastic_kernel.h"
+#include "fem/mechanics/increment_verdict.h"
 
 namespace slopelab::fem {
 
@@ -110,7 +110,7 @@ IncrementLog ElastoplasticSolver::Impl::solve_increment(const LoadState& target,
     const double scale = force_scale(target.gravity);
     log.relative_residual = norm / scale;
     log.residual_history.push_back(log.relative_residual);
-    log.displacement_history.push_back(increment_displacement());
+    if (setup.verdict_only) log.displacement_history.push_back(increment_displacement());
     log.iterations = iteration;
     if (!std::isfinite(norm) || !trial_admissible) return log;
     if (log.relative_residual <= tolerance) {

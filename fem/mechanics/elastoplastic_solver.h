@@ -40,7 +40,8 @@ struct IncrementLog {
   double relative_residual = 0.0;  // ‖R‖ / ‖F_ext‖ at the last iteration
   std::vector<double> residual_history;  // ‖R‖ / ‖F_ext‖ per iteration
   // max |u − u_committed| over the DoFs (m) at each iteration of
-  // residual_history: the motion of the increment so far.
+  // residual_history: the motion of the increment so far (with
+  // ElastoplasticSetup::verdict_only, which alone reads it).
   std::vector<double> displacement_history;
   bool running_away = false;   // stopped by increment_running_away (fem/mechanics/increment_verdict.h)
 };

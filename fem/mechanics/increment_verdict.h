@@ -23,18 +23,20 @@
 namespace slopelab::fem {
 
 // Running away: after at least runaway_iterations iterations the relative
-// residual is above 10 × tolerance, and the increment's motion
-// (IncrementLog::displacement_history) grew by at least 10 % at each of the
-// last runaway_iterations iterations: a factor 1.1⁸ ≈ 2.1 at least, with no
-// sign of levelling off.
+// residual is above runaway_residual_factor × tolerance, and the
+// increment's motion (IncrementLog::displacement_history) grew by at least
+// a factor runaway_growth at each of the last runaway_iterations
+// iterations: 1.1⁸ ≈ 2.1 at least, with no sign of levelling off.
 inline constexpr std::size_t runaway_iterations = 8;
+inline constexpr double runaway_growth = 1.1;
+inline constexpr double runaway_residual_factor = 10.0;
 
 inline bool increment_running_away(const IncrementLog& log, double tolerance) {
-  constexpr double residual_factor = 10.0, growth = 1.1;
   const auto& motion = log.displacement_history;
-  if (log.relative_residual <= residual_factor * tolerance || motion.size() < runaway_iterations + 1) return false;
+  if (log.relative_residual <= runaway_residual_factor * tolerance || motion.size() < runaway_iterations + 1)
+    return false;
   for (std::size_t k = motion.size() - runaway_iterations; k < motion.size(); ++k)
-    if (!(motion[k - 1] > 0.0) || motion[k] < growth * motion[k - 1]) return false;
+    if (!(motion[k - 1] > 0.0) || motion[k] < runaway_growth * motion[k - 1]) return false;
   return true;
 }
 

@@ -1,14 +1,29 @@
 #include "fem/mechanics/srm_output.h"
 
 #include <algorithm>
+#include <sstream>
 #include <string>
 
 #include "core/output.h"
+#include "fem/mechanics/increment_verdict.h"
 
 namespace slopelab::fem {
 
 namespace {
 nlohmann::json point_json(const core::Point& point) { return nlohmann::json::array({point.x, point.y}); }
+
+// When a trial fails, in the words of summary.json.
+std::string failure_criterion(const core::SrmSettings& settings) {
+  std::ostringstream text;
+  text << "Newton non-convergence within srm.fem.max_iterations = " << settings.fem.max_iterations
+       << " (or sooner, once the increment's motion has grown by a factor " << runaway_growth << " at each of "
+       << runaway_iterations << " iterations with the residual above " << runaway_residual_factor
+       << " x srm.fem.newton_tolerance: running away) at the smallest increment: a strength increment of at most "
+          "srm.fos_tolerance / 2 for the trials continued from the highest stable factor; for the trials under "
+          "gravity from zero stress that find the lower bracket end, the smallest gravity increment ("
+       << settings.fem.max_cutbacks << " cut-backs of " << settings.fem.load_steps << " increments)";
+  return text.str();
+}
 }  // namespace
 
 // F – displacement curve: one row per trial, sorted by F.
@@ -49,14 +64,7 @@ nlohmann::json srm_summary_json(const core::Case& study_case, const SrmResult& r
           {"fos_tolerance", settings.fos_tolerance},
           {"start_bracket", {settings.bracket.first, settings.bracket.second}},
           {"start_bracket_source", settings.bracket_source},
-          {"failure_criterion",
-           "Newton non-convergence within srm.fem.max_iterations = " + std::to_string(settings.fem.max_iterations) +
-               " (or sooner, once the increment's motion has grown by 10 % at each of 8 iterations with the "
-               "residual above 10 x srm.fem.newton_tolerance: running away) at the smallest increment: a strength increment of at most srm.fos_tolerance / 2 for the trials "
-               "continued from the highest stable factor; for the trials under gravity from zero stress that find "
-               "the lower bracket end, the smallest gravity increment (" +
-               std::to_string(settings.fem.max_cutbacks) + " cut-backs of " +
-               std::to_string(settings.fem.load_steps) + " increments)"},
+          {"failure_criterion", failure_criterion(settings)},
           {"displacement_jump", result.displacement_jump},
           {"crest", point_json(result.crest)},
           {"model", settings.fem.model},

@@ -29,7 +29,7 @@ core::Case griffiths_lane_1(const std::string& name, const std::regex& drop) {
 TEST(StartingBracket, TheCasesBracketIsKept) {
   const core::Case study_case = griffiths_lane_1("given", std::regex("^$"));
   ASSERT_TRUE(study_case.srm->bracket_given);
-  const core::Case started = coupling::with_starting_bracket(study_case, core::Dry{});
+  const core::Case started = coupling::with_starting_bracket(study_case, core::Dry{}).study_case;
   EXPECT_EQ(started.srm->bracket, (std::pair{1.0, 2.0}));
   EXPECT_EQ(started.srm->bracket_source, "srm.bracket");
 }
@@ -41,7 +41,7 @@ TEST(StartingBracket, WithoutOneItIsAroundTheLemFactorOfSafety) {
   // & Lane quote Bishop & Morgenstern's charts, 1.380).
   const double bishop = lem::run_lem_analysis(study_case, core::Dry{}).critical.front().fos;
   EXPECT_NEAR(bishop, 1.38, 0.01);
-  const core::Case started = coupling::with_starting_bracket(study_case, core::Dry{});
+  const core::Case started = coupling::with_starting_bracket(study_case, core::Dry{}).study_case;
   EXPECT_NEAR(started.srm->bracket.first, bishop / 1.2, 1e-12);
   EXPECT_NEAR(started.srm->bracket.second, bishop * 1.2, 1e-12);
   EXPECT_NE(started.srm->bracket_source.find("LEM bishop FOS 1.378"), std::string::npos)
@@ -52,7 +52,7 @@ TEST(StartingBracket, WithoutLemItIsTheDeclaredDefault) {
   const core::Case study_case =
       griffiths_lane_1("default", std::regex("bracket = [^\n]*\n|\\[lem\\][\\s\\S]*?\ngrid = [^\n]*\n"));
   ASSERT_FALSE(study_case.lem.has_value());
-  const core::Case started = coupling::with_starting_bracket(study_case, core::Dry{});
+  const core::Case started = coupling::with_starting_bracket(study_case, core::Dry{}).study_case;
   EXPECT_EQ(started.srm->bracket, (std::pair{1.0, 2.0}));
   EXPECT_NE(started.srm->bracket_source.find("no [lem] table"), std::string::npos) << started.srm->bracket_source;
 }
