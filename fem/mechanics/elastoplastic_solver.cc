@@ -124,13 +124,11 @@ class ReusableUmfpack {
     // solve, and Newton corrects the step anyway (−12 % run time on Griffiths
     // & Lane; METIS ordering was measured slower than the default AMD here).
     control_[UMFPACK_IRSTEP] = 0;
-    // The symmetric strategy (AMD on A + Aᵀ, diagonal pivots preferred):
-    // the pattern of an FE stiffness is symmetric and only the values of a
-    // non-associated tangent are not, so the column ordering and pivot
-    // search of the unsymmetric strategy are wasted. Measured (serial):
-    // Griffiths & Lane example 1 at 1.5 m 16.8 → 13.8 s, the two-layer cut
-    // at 2 m 22.2 → 18.7 s, the same iterations and FOS.
-    control_[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC;
+    // Not the symmetric strategy (UMFPACK_STRATEGY_SYMMETRIC): it made
+    // Griffiths & Lane example 1 faster (16.8 → 13.8 s), but with it the FE
+    // footing on the medium sand of the footing verification cases, whose
+    // elastic-stiffness iterations converge slowly near the limit, no longer
+    // converged past 0.06 m of settlement (q_u 372.5 instead of 488.5 kPa).
   }
   ~ReusableUmfpack() {
     if (numeric_) umfpack_dl_free_numeric(&numeric_);
