@@ -16,8 +16,9 @@ std::vector<KeySpec> sph_schema_keys() {
       choices(fallback_text(key("sph.kernel", K::string, "Smoothing kernel."), "\"cubic-spline\""), {"cubic-spline", "wendland-c2"}),
       choices(fallback_text(key("sph.lattice", K::string, "Initial particle arrangement: square, or hexagonal (rows offset by dx/2, spaced dx sqrt(3)/2)."), "\"square\""), {"square", "hexagonal"}),
       choices(fallback_text(key("sph.model", K::string, "Constitutive model of the soil: Drucker-Prager elastic-perfectly plastic (plane-strain match to Mohr-Coulomb, non-associated with dilatancy_angle), linear elastic, or the viscous alternatives for fluidised runout mu-i and bingham (parameters per material). A material's own sph_model overrides it."), "\"drucker-prager\""), {"drucker-prager", "linear-elastic", "mu-i", "bingham"}),
+      choices(fallback_text(key("sph.stress_update", K::string, "How the Drucker-Prager stress is advanced over a time step: return-mapping (an elastic trial stress returned onto the yield surface along the plastic potential, backward Euler: the deposit does not depend on the step) or explicit (the rate equation of Bui et al. 2008 by forward Euler, then their tension cracking and stress scaling: first-order in the step, as the source paper)."), "\"return-mapping\""), {"return-mapping", "explicit"}),
       unit(fallback(above(key("sph.end_time", K::number, "Longest simulated runout time; the run ends earlier once the soil is at rest (kinetic_energy_tolerance)."), 0.0), 10.0), "s"),
-      fallback(range(key("sph.cfl", K::number, "Courant factor C of the time step dt = C h / c."), 0.0, false, 0.5, true), 0.1),
+      fallback(range(key("sph.cfl", K::number, "Courant factor C of the time step dt = C h / c. With the return-mapping stress update the deposit of a granular collapse is the same at 0.05 and at 0.4 (docs/sph.md); the explicit update needs about 0.05 for it."), 0.0, false, 0.5, true), 0.4),
       unit(fallback_text(above(key("sph.sound_speed", K::number, "Numerical sound speed c for the time step and the artificial viscosity."), 0.0), "max sqrt(E/rho) over the materials"), "m/s"),
       unit(fallback_text(above(key("sph.max_speed", K::number, "A particle faster than this stops the run as a numerical failure."), 0.0), "the sound speed"), "m/s"),
       key("sph.artificial_viscosity", K::table, "Monaghan artificial viscosity (Monaghan & Gingold 1983, as Bui et al. 2008), acting only between approaching particles: { alpha, beta }."),
@@ -101,6 +102,7 @@ std::optional<SphSettings> read_sph(const TableReader& top) {
   sph.kernel = table->string("kernel").value_or(sph.kernel);
   sph.lattice = table->string("lattice").value_or(sph.lattice);
   sph.model = table->string("model").value_or(sph.model);
+  sph.stress_update = table->string("stress_update").value_or(sph.stress_update);
   sph.end_time = table->number("end_time").value_or(sph.end_time);
   sph.cfl = table->number("cfl").value_or(sph.cfl);
   sph.sound_speed = table->number("sound_speed");

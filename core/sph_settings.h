@@ -19,6 +19,7 @@ struct SphSettings {
   std::string kernel = declared_text("sph.kernel");   // or "wendland-c2"
   std::string lattice = declared_text("sph.lattice");        // or "hexagonal"
   std::string model = declared_text("sph.model");  // constitutive model of every material
+  std::string stress_update = declared_text("sph.stress_update");  // Drucker–Prager: "return-mapping" or "explicit"
   double end_time = declared_number("sph.end_time");          // s, longest simulated runout time
   double cfl = declared_number("sph.cfl");                // dt = cfl h / c
   std::optional<double> sound_speed;  // m/s; none: c = max √(E/ρ)

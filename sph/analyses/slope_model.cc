@@ -14,11 +14,14 @@ std::vector<std::unique_ptr<ConstitutiveModel>> make_models(const core::Case& st
                                                             const std::string& model, bool per_material,
                                                             double strength_factor, double stiffness_scale) {
   std::vector<std::unique_ptr<ConstitutiveModel>> models;
+  ModelOptions options;
+  options.strength_factor = strength_factor;
+  if (study_case.sph) options.stress_integration = stress_integration_named(study_case.sph->stress_update);
   for (core::Material material : study_case.section.materials()) {
     if (material.youngs_modulus) *material.youngs_modulus *= stiffness_scale;
     const std::string name = per_material ? material.sph_model.value_or(model) : model;
     try {
-      models.push_back(make_constitutive_model(name, material, strength_factor));
+      models.push_back(make_constitutive_model(name, material, options));
     } catch (const core::MissingMaterialData& missing) {
       throw core::CaseError({study_case.path + ":" + std::to_string(std::max(1, material.source_line)) +
                              ":1: materials." + missing.key() + ": missing for material '" + material.name +

@@ -40,8 +40,10 @@ class ConstitutiveModel {
   virtual double shear_modulus() const = 0;  // G, Pa
   virtual double bulk_modulus() const = 0;   // K, Pa
   // σ at t + dt from σ at t under the strain rate ε̇ and spin rate ω̇
-  // (Bui et al. 2008; Univ. Indonesia slope paper eq. 27-28), explicit
-  // (forward Euler) as Bui et al. (2008).
+  // (Bui et al. 2008; Univ. Indonesia slope paper eq. 27-28): from the
+  // objective elastic trial stress, with the model's return to its yield
+  // surface (the Drucker–Prager model also offers Bui et al.'s forward
+  // Euler, StressIntegration).
   virtual StressUpdate update(const Tensor& stress, const Tensor& strain_rate,
                               const Tensor& spin_rate, double dt) const = 0;
 };
@@ -110,13 +112,28 @@ inline void return_deviator_to(double strength, double shear_modulus, StressUpda
   update.stress_scaling = true;
 }
 
+// How an elasto-plastic model advances its stress over a step
+// (sph.stress_update; sph/models/drucker_prager.h): a return mapping of the
+// elastic trial stress, or forward Euler of the rate equation as Bui et al.
+// (2008).
+enum class StressIntegration { return_mapping, explicit_rate };
+
+// "return-mapping" or "explicit"; throws std::invalid_argument otherwise.
+StressIntegration stress_integration_named(const std::string& name);
+
+// What every model is created with beside its material.
+struct ModelOptions {
+  double strength_factor = 1.0;  // F: c / F, atan(tan φ / F)
+  StressIntegration stress_integration = StressIntegration::return_mapping;
+};
+
 // The model called `name` for `material` with strength reduced by
-// `strength_factor` (c / F, atan(tan φ / F)); models are registered in one
-// string-keyed table (sph/models/constitutive_model.cc). Throws
-// std::invalid_argument for an unknown name and core::MissingMaterialData
-// when the material lacks a group the model needs.
+// options.strength_factor; models are registered in one string-keyed table
+// (sph/models/constitutive_model.cc). Throws std::invalid_argument for an
+// unknown name and core::MissingMaterialData when the material lacks a
+// group the model needs.
 std::unique_ptr<ConstitutiveModel> make_constitutive_model(const std::string& name,
                                                            const core::Material& material,
-                                                           double strength_factor);
+                                                           const ModelOptions& options);
 
 }  // namespace slopelab::sph

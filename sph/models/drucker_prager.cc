@@ -8,7 +8,8 @@
 namespace slopelab::sph {
 
 DruckerPrager::DruckerPrager(const DruckerPragerParameters& p)
-    : shear_modulus_(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio))),
+    : integration_(p.integration),
+      shear_modulus_(p.youngs_modulus / (2.0 * (1.0 + p.poisson_ratio))),
       bulk_modulus_(p.youngs_modulus / (3.0 * (1.0 - 2.0 * p.poisson_ratio))) {
   // The plane-strain match to Mohr–Coulomb (Bui et al. 2008;
   // core/strength_reduction.h), for the yield surface and, with ψ for φ,
@@ -24,8 +25,64 @@ double DruckerPrager::yield_function(const Tensor& stress) const {
   return sqrt_j2(stress) + alpha_phi_ * first_invariant(stress) - k_c_;
 }
 
-StressUpdate DruckerPrager::update(const Tensor& stress, const Tensor& strain_rate,
-                                   const Tensor& spin_rate, double dt) const {
+StressUpdate DruckerPrager::update(const Tensor& stress, const Tensor& strain_rate, const Tensor& spin_rate,
+                                   double dt) const {
+  return integration_ == StressIntegration::return_mapping
+             ? update_by_return_mapping(stress, strain_rate, spin_rate, dt)
+             : update_explicitly(stress, strain_rate, spin_rate, dt);
+}
+
+// Backward Euler on the yield surface (Simo & Hughes 1998, ch. 3; de Souza
+// Neto et al. 2008, sec. 8.3.1 for the Drucker–Prager cone): the objective
+// (Jaumann) elastic trial stress, then a plastic correction along the
+// potential's gradient at the end of the step, Δσ = −Δλ (G s/√J2 + 3K α_ψ δ),
+// with Δλ such that f = 0 afterwards. The trial deviator keeps its
+// direction, so for ψ = 0 the return is the stress scaling of Bui et al.
+// (2008) applied to the trial stress; where the deviator would change sign
+// the stress is beyond the cone's apex and goes to the apex. Exact for
+// radial paths and unconditionally stable; at a point first order like the
+// forward Euler, but the flow of a whole body does not move with the step
+// (docs/sph.md).
+StressUpdate DruckerPrager::update_by_return_mapping(const Tensor& stress, const Tensor& strain_rate,
+                                                     const Tensor& spin_rate, double dt) const {
+  StressUpdate result;
+  const double G = shear_modulus_, K = bulk_modulus_;
+  const Tensor trial =
+      stress + dt * (jaumann_rotation_rate(stress, spin_rate) + elastic_stress_rate(strain_rate, G, K));
+  const double trial_root_j2 = sqrt_j2(trial);
+  const double trial_i1 = first_invariant(trial);
+  const double trial_yield = trial_root_j2 + alpha_phi_ * trial_i1 - k_c_;
+  if (!(trial_yield > 0.0)) {
+    result.stress = trial;
+    return result;
+  }
+  result.plastic_flow = true;
+  const Tensor trial_s = deviator(trial);
+  // f(σ_trial − Δσ) = f_trial − Δλ (G + 9 K α_φ α_ψ) = 0.
+  const double multiplier = trial_yield / (G + 9.0 * K * alpha_phi_ * alpha_psi_);
+  const double root_j2 = trial_root_j2 - G * multiplier;
+  if (root_j2 >= 0.0 && trial_root_j2 > 0.0) {
+    const double i1 = trial_i1 - 9.0 * K * alpha_psi_ * multiplier;
+    result.stress = root_j2 / trial_root_j2 * trial_s + i1 / 3.0 * Tensor::Identity();
+    result.plastic_multiplier = dt > 0.0 ? multiplier / dt : 0.0;
+    // Δe_p = Δλ s / (2√J2), so √(2/3 Δe_p:Δe_p) = Δλ / √3.
+    result.plastic_shear_strain_increment = multiplier / std::sqrt(3.0);
+    result.stress_scaling = true;
+    return result;
+  }
+  // Beyond the apex (tension): the apex, I1 = k_c / α_φ, no deviator; the
+  // removed deviator is plastic, Δe_p = s / (2G).
+  const Tensor removed = trial_s / (2.0 * G);
+  result.plastic_shear_strain_increment = std::sqrt(2.0 / 3.0 * (removed.array() * removed.array()).sum());
+  result.stress = k_c_ / alpha_phi_ / 3.0 * Tensor::Identity();
+  result.tension_cracking = true;
+  return result;
+}
+
+// Bui et al. (2008): the rate equation by forward Euler from σ_n, then the
+// tension cracking and stress scaling (drucker_prager.h).
+StressUpdate DruckerPrager::update_explicitly(const Tensor& stress, const Tensor& strain_rate,
+                                              const Tensor& spin_rate, double dt) const {
   StressUpdate result;
   const double G = shear_modulus_, K = bulk_modulus_;
   Tensor rate = jaumann_rotation_rate(stress, spin_rate) + elastic_stress_rate(strain_rate, G, K);
@@ -81,7 +138,8 @@ StressUpdate DruckerPrager::update(const Tensor& stress, const Tensor& strain_ra
 }
 
 std::unique_ptr<ConstitutiveModel> create_drucker_prager(const core::Material& material,
-                                                         double strength_factor) {
+                                                         const ModelOptions& options) {
+  const double strength_factor = options.strength_factor;
   const core::Stiffness stiffness = material.stiffness("sph");
   const core::Strength strength = material.strength("sph");
   DruckerPragerParameters p;
@@ -93,6 +151,7 @@ std::unique_ptr<ConstitutiveModel> create_drucker_prager(const core::Material& m
   p.cohesion = reduced.cohesion;
   p.friction_angle = reduced.friction_angle;
   p.dilatancy_angle = reduced.dilatancy_angle;
+  p.integration = options.stress_integration;
   return std::make_unique<DruckerPrager>(p);
 }
 

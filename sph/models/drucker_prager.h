@@ -21,13 +21,22 @@
 // plane-strain match of the potential: ψ = φ is associated, ψ = 0 isochoric
 // (unchanged), and it is the potential of the FE's Drucker–Prager
 // (fem/mechanics/drucker_prager_plane_strain.cc), so both solve the same model.
-// λ̇ is applied only when the stress is on the yield surface and λ̇ > 0.
-// The explicit update drifts off the surface, so two corrections follow
-// (Bui et al. 2008): tension cracking — where −α_φ I1 + k_c < 0 the
-// stress is moved to the apex along the hydrostatic axis (I1 → k_c / α_φ);
-// stress scaling — where √J2 > −α_φ I1 + k_c the deviator is scaled by
-// r = (−α_φ I1 + k_c) / √J2. The Kyoto slope paper's eq. 15 prints 2G ε̇ for
-// the deviatoric 2G ė (see sph/models/constitutive_model.h).
+// The Kyoto slope paper's eq. 15 prints 2G ε̇ for the deviatoric 2G ė (see
+// sph/models/constitutive_model.h).
+//
+// Two integrations of the rate equation over a step (sph.stress_update):
+// - return mapping (the default): the elastic trial stress σ_n + dt (ω̇σ − σω̇
+//   + 2G ė + K ε̇_kk δ), returned onto the surface along ∂g/∂σ at the end of
+//   the step (backward Euler; drucker_prager.cc). Its result at dt and at
+//   2 dt agree: the column collapse's deposit is the same at cfl 0.2 and 0.4
+//   (docs/performance.md), so the step is limited by stability alone.
+// - explicit, as Bui et al. (2008): forward Euler of the rate equation, λ̇
+//   applied only when the stress is on the yield surface and λ̇ > 0. The
+//   explicit update drifts off the surface, so two corrections follow:
+//   tension cracking — where −α_φ I1 + k_c < 0 the stress is moved to the
+//   apex along the hydrostatic axis (I1 → k_c / α_φ); stress scaling — where
+//   √J2 > −α_φ I1 + k_c the deviator is scaled by r = (−α_φ I1 + k_c) / √J2.
+//   First-order in dt: the deposit drops by 0.8 % per 0.1 of cfl.
 #include "sph/models/constitutive_model.h"
 
 namespace slopelab::sph {
@@ -38,6 +47,7 @@ struct DruckerPragerParameters {
   double cohesion = 0.0;         // Pa
   double friction_angle = 0.0;   // rad
   double dilatancy_angle = 0.0;  // rad
+  StressIntegration integration = StressIntegration::return_mapping;
 };
 
 class DruckerPrager final : public ConstitutiveModel {
@@ -54,6 +64,12 @@ class DruckerPrager final : public ConstitutiveModel {
                       double dt) const override;
 
  private:
+  StressUpdate update_by_return_mapping(const Tensor& stress, const Tensor& strain_rate, const Tensor& spin_rate,
+                                        double dt) const;
+  StressUpdate update_explicitly(const Tensor& stress, const Tensor& strain_rate, const Tensor& spin_rate,
+                                 double dt) const;
+
+  StressIntegration integration_;
   double shear_modulus_;
   double bulk_modulus_;
   double alpha_phi_;
@@ -64,6 +80,6 @@ class DruckerPrager final : public ConstitutiveModel {
 // Reads E, ν, c, φ, ψ of `material`; c / F and atan(tan φ / F), with ψ
 // limited to the reduced φ (Griffiths & Lane 1999; Kyoto slope paper eq. 20).
 std::unique_ptr<ConstitutiveModel> create_drucker_prager(const core::Material& material,
-                                                         double strength_factor);
+                                                         const ModelOptions& options);
 
 }  // namespace slopelab::sph

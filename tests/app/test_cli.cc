@@ -137,9 +137,10 @@ TEST(Cli, AFullDiskEndsARunWithOneMessageAndTheEarlierFilesIntact) {
   const fs::path disk = fresh_folder("cli_full_disk");
   if (std::system(("mount -t tmpfs -o size=200k tmpfs " + disk.string() + " 2>/dev/null").c_str()) != 0)
     GTEST_SKIP() << "cannot mount a small tmpfs (needs root)";
-  const std::string column =
-      std::string(SLOPELAB_SOURCE_DIR) + "/benchmarks/verification/sph-column-collapse-a1/case.toml";
-  const auto run = run_slopelab("runout " + column + " -q -o " + (disk / "out").string(), true);
+  // The a = 1 column at 5 mm (400 particles): its first snapshot fits in the 200 KB, later ones do not.
+  std::string column = read_text(std::string(SLOPELAB_SOURCE_DIR) + "/benchmarks/verification/sph-column-collapse-a1/case.toml");
+  column.replace(column.find("dx = 0.0025"), 11, "dx = 0.005");
+  const auto run = run_slopelab("runout " + write_case("full_disk_column", column).string() + " -q -o " + (disk / "out").string(), true);
   const fs::path first = disk / "out" / "snapshots" / "particles_00000.h5";
   std::string signature(8, '\0');
   std::ifstream(first, std::ios::binary).read(signature.data(), 8);

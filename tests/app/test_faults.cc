@@ -48,7 +48,7 @@ TEST(InjectedNan, SphRunoutStopsWithTheParticleAndTheTime) {
   const fs::path path = fresh_folder("nan_runout_case") / "case.toml";
   std::ofstream(path) << read_text(source_dir + "/tests/cases/small-column.toml")
                       << "[sph]\ndx = 0.02\nend_time = 1.0\ncheckpoint_interval = 0.05\n";
-  expect_caught_and_marked("nan_runout", {"runout " + path.string(), 3000, "SPH state not finite at t = 0.325"});
+  expect_caught_and_marked("nan_runout", {"runout " + path.string(), 750, "SPH state not finite at t = 0.325"});
 }
 
 TEST(InjectedNan, SphStrengthReductionIsAFaultNotAFailedTrial) {

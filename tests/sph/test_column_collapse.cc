@@ -52,3 +52,45 @@ TEST(ColumnCollapse, CoarseColumnSettlesWithinFrictionAngle) {
             << " m (Lube et al. 2005: " << lube << " m), final height " << result.final_height
             << " m, deposit angle " << deposit_angle << " deg, " << result.steps << " steps\n";
 }
+
+namespace {
+
+struct Deposit {
+  double centre_x = 0.0, centre_y = 0.0;
+};
+
+Deposit collapse_deposit(const std::string& cfl, const std::string& stress_update) {
+  std::string text = read_text(std::string(SLOPELAB_SOURCE_DIR) +
+                               "/benchmarks/verification/sph-column-collapse-a1/case.toml");
+  // At 5 mm (400 particles, twice the case's spacing), for a short test.
+  text.replace(text.find("dx = 0.0025"), 11, "dx = 0.005");
+  text.replace(text.find("cfl = 0.2"), 9, "cfl = " + cfl + "\nstress_update = \"" + stress_update + "\"");
+  const auto result = slopelab::sph::run_runout(slopelab::core::read_case_text(text, "collapse.toml"), {});
+  Deposit deposit;
+  for (const auto& particle : result.final_particles) {
+    deposit.centre_x += particle[2] / result.final_particles.size();
+    deposit.centre_y += particle[3] / result.final_particles.size();
+  }
+  return deposit;
+}
+
+}  // namespace
+
+// The return mapping's deposit does not depend on the step: the a = 1
+// column (400 particles) at cfl 0.2 and 0.4 ends with the same centre of
+// mass to 0.3 %, while the explicit update's centre of mass falls with the
+// step (first order).
+TEST(ColumnCollapse, ReturnMappingDepositDoesNotDependOnTheStep) {
+  const Deposit small_step = collapse_deposit("0.2", "return-mapping");
+  const Deposit large_step = collapse_deposit("0.4", "return-mapping");
+  const Deposit explicit_small = collapse_deposit("0.2", "explicit");
+  const Deposit explicit_large = collapse_deposit("0.4", "explicit");
+  const double change = std::abs(large_step.centre_y / small_step.centre_y - 1.0);
+  const double explicit_change = std::abs(explicit_large.centre_y / explicit_small.centre_y - 1.0);
+  std::cout << "centre of mass height, cfl 0.2 -> 0.4: return mapping " << small_step.centre_y << " -> "
+            << large_step.centre_y << ", explicit " << explicit_small.centre_y << " -> " << explicit_large.centre_y
+            << "\n";
+  EXPECT_LT(change, 3e-3);
+  EXPECT_LT(std::abs(large_step.centre_x / small_step.centre_x - 1.0), 5e-3);
+  EXPECT_LT(change, 0.5 * explicit_change);
+}

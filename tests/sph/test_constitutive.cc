@@ -1,6 +1,9 @@
-// Drucker–Prager and linear elastic stress updates: one test per return
-// zone (elastic, plastic flow with λ̇ > 0, tension cracking to the apex,
-// stress scaling), plastic volume change with ψ = 0 and ψ > 0, and the
+// Drucker–Prager and linear elastic stress updates. The explicit update of
+// Bui et al. (2008): one test per return zone (elastic, plastic flow with
+// λ̇ > 0, tension cracking to the apex, stress scaling), plastic volume
+// change with ψ = 0 and ψ > 0. The return mapping: on the surface after the
+// step, its plastic volume change, the apex, and the accuracy of both
+// against the closed-form solution of a shear that turns the deviator. The
 // Jaumann rate under rigid rotation. References are closed-form.
 #include <gtest/gtest.h>
 
@@ -17,8 +20,11 @@ namespace {
 
 constexpr double degree = M_PI / 180.0;
 
-DruckerPragerParameters soil(double cohesion, double phi_deg, double psi_deg) {
+// The explicit update unless said otherwise: most tests below check its zones.
+DruckerPragerParameters soil(double cohesion, double phi_deg, double psi_deg,
+                             StressIntegration integration = StressIntegration::explicit_rate) {
   DruckerPragerParameters p;
+  p.integration = integration;
   p.youngs_modulus = 10e6;
   p.poisson_ratio = 0.3;
   p.cohesion = cohesion;
@@ -201,6 +207,100 @@ TEST(DruckerPrager, StressScalingReturnsDeviatorToSurface) {
   const double removed = strength;  // |Δs_xx| = |Δs_yy|
   const double expected = std::sqrt(2.0 / 3.0 * 2.0) * removed / (2.0 * model.shear_modulus());
   EXPECT_NEAR(update.plastic_shear_strain_increment, expected, 1e-9 * expected);
+}
+
+TEST(DruckerPragerReturnMapping, ElasticTrialInsideIsHooke) {
+  const DruckerPrager model(soil(10e3, 30.0, 0.0, StressIntegration::return_mapping));
+  const Tensor stress = diagonal(-100e3, -100e3, -100e3);
+  const StressUpdate update = model.update(stress, shear_rate(1e-3), Tensor::Zero(), 1e-3);
+  EXPECT_FALSE(update.plastic_flow || update.tension_cracking || update.stress_scaling);
+  const LinearElastic elastic(10e6, 0.3);
+  EXPECT_TRUE(elastic.update(stress, shear_rate(1e-3), Tensor::Zero(), 1e-3).stress.isApprox(update.stress, 1e-14));
+}
+
+TEST(DruckerPragerReturnMapping, EndsOnSurfaceWithThePotentialsVolumeChange) {
+  // A shear step far beyond the surface (the trial √J2 is several times the
+  // strength): the stress ends on the surface, with I1 unchanged for ψ = 0
+  // and lowered by 9 K α_ψ Δλ for ψ > 0 (Δσ = −Δλ (G s/√J2 + 3K α_ψ δ)).
+  for (double psi : {0.0, 10.0, 30.0}) {
+    const DruckerPrager model(soil(5e3, 30.0, psi, StressIntegration::return_mapping));
+    const double i1 = -300e3;
+    const Tensor stress = stress_on_surface(model, i1);
+    const double dt = 1e-3;
+    const StressUpdate update = model.update(stress, shear_rate(1e-2), Tensor::Zero(), dt);
+    ASSERT_TRUE(update.plastic_flow);
+    EXPECT_FALSE(update.tension_cracking);
+    const double root_j2 = sqrt_j2(update.stress);
+    EXPECT_NEAR(model.yield_function(update.stress), 0.0, 1e-9 * root_j2);
+    const double multiplier = update.plastic_multiplier * dt;
+    const double tan_psi = std::tan(psi * degree);
+    const double alpha_psi = tan_psi / std::sqrt(9.0 + 12.0 * tan_psi * tan_psi);
+    EXPECT_NEAR(update.stress.trace(), i1 - 9.0 * model.bulk_modulus() * alpha_psi * multiplier,
+                1e-9 * std::abs(i1));
+    // The trial deviator is a pure shear; so is the returned one.
+    EXPECT_NEAR(update.stress(0, 0), update.stress(1, 1), 1e-9 * root_j2);
+    EXPECT_NEAR(update.plastic_shear_strain_increment, multiplier / std::sqrt(3.0), 1e-12);
+    if (psi > 0.0) EXPECT_LT(update.stress.trace(), i1);  // dilatancy relieves the compression
+  }
+}
+
+TEST(DruckerPragerReturnMapping, BeyondTheApexGoesToTheApex) {
+  const DruckerPrager model(soil(5e3, 30.0, 0.0, StressIntegration::return_mapping));
+  const double apex_i1 = model.k_c() / model.alpha_phi();
+  Tensor stress = diagonal(apex_i1, apex_i1, apex_i1);  // I1 = 3 × apex
+  stress(0, 1) = stress(1, 0) = 100.0;
+  const StressUpdate update = model.update(stress, Tensor::Zero(), Tensor::Zero(), 1e-4);
+  EXPECT_TRUE(update.tension_cracking);
+  EXPECT_NEAR(update.stress.trace(), apex_i1, 1e-9 * apex_i1);
+  EXPECT_NEAR(sqrt_j2(update.stress), 0.0, 1e-9);
+  EXPECT_NEAR(model.yield_function(update.stress), 0.0, 1e-6);
+}
+
+// Simple shear at a constant rate of a stress on the surface whose deviator
+// is orthogonal to the strain rate, ψ = 0 and no volume change: the
+// strength stays k = −α_φ I1 + k_c and the deviator turns at constant size
+// R = √2 k towards the rate's direction ê (ṡ = 2G (ė − (ŝ:ė) ŝ) on the
+// surface). The angle θ between them follows dθ/dt = −(2G |ė| / R) sin θ,
+// tan(θ/2) = tan(θ₀/2) exp(−2G |ė| t / R), so s(t) = R (cos θ ê + sin θ n̂₀).
+// Over t the deviator turns from 90° to 15°. Both updates converge to it at
+// first order (the error halves with the step) and are within 0.1 % of R at
+// 4 000 steps. (In this smooth loading they are about as accurate as each
+// other; where the return mapping is better is the column collapse, whose
+// deposit it gives at cfl 0.4 as at 0.2: docs/performance.md.)
+TEST(DruckerPragerReturnMapping, TurningShearAgainstClosedForm) {
+  const double i1 = -300e3;
+  const double rate = 1e-2;
+  auto run = [&](StressIntegration integration, int n_steps, double total_time) {
+    const DruckerPrager model(soil(5e3, 30.0, 0.0, integration));
+    const double strength = -model.alpha_phi() * i1 + model.k_c();
+    // n̂₀ = diag(1, 1, −2) / √6 (a K0-like deviator), |s| = R = √2 k.
+    const double radius = std::sqrt(2.0) * strength;
+    Tensor stress = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0) + radius / std::sqrt(6.0) * diagonal(1.0, 1.0, -2.0);
+    const double dt = total_time / n_steps;
+    for (int n = 0; n < n_steps; ++n) stress = model.update(stress, shear_rate(rate), Tensor::Zero(), dt).stress;
+    return stress;
+  };
+  const DruckerPrager reference_model(soil(5e3, 30.0, 0.0));
+  const double strength = -reference_model.alpha_phi() * i1 + reference_model.k_c();
+  const double radius = std::sqrt(2.0) * strength;
+  const double G = reference_model.shear_modulus();
+  const double rate_norm = std::sqrt(2.0) * rate;  // |ė| of ε̇_xy = ε̇_yx = rate
+  // θ from 90° to 15°: 2G |ė| t / R = −ln tan(7.5°).
+  const double total_time = -std::log(std::tan(7.5 * degree)) * radius / (2.0 * G * rate_norm);
+  const double theta = 2.0 * std::atan(std::exp(-2.0 * G * rate_norm * total_time / radius));
+  ASSERT_NEAR(theta, 15.0 * degree, 1e-12);
+  Tensor expected = diagonal(i1 / 3.0, i1 / 3.0, i1 / 3.0) +
+                    radius * std::sin(theta) / std::sqrt(6.0) * diagonal(1.0, 1.0, -2.0);
+  expected(0, 1) = expected(1, 0) = radius * std::cos(theta) / std::sqrt(2.0);  // ê_xy = 1/√2
+
+  for (StressIntegration integration : {StressIntegration::return_mapping, StressIntegration::explicit_rate}) {
+    const double error_8 = (run(integration, 8, total_time) - expected).norm();
+    const double error_16 = (run(integration, 16, total_time) - expected).norm();
+    EXPECT_LT(error_8, 0.05 * radius);
+    EXPECT_GT(error_8 / error_16, 1.7);
+    EXPECT_LT(error_8 / error_16, 2.3);
+    EXPECT_LT((run(integration, 4000, total_time) - expected).norm(), 1e-3 * radius);
+  }
 }
 
 TEST(Jaumann, RigidRotationKeepsInvariants) {

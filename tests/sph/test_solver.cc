@@ -59,7 +59,10 @@ TEST(SphSolver, ArtificialViscosityOnlyRemovesKineticEnergy) {
     for (int n = 0; n < 300; ++n) {
       solver.step();
       const double now = solver.kinetic_energy();
-      EXPECT_LE(now, energy * (1.0 + 1e-12)) << "step " << n;
+      // The 1e-6 Pa stiffness can hand back at most its strain energy,
+      // E V ε² ≈ 1e-6 Pa × 1e-4 m² × 1 = 1e-10 J, i.e. 5e-10 of the kinetic
+      // energy: what stays below that is not a gain from the viscosity.
+      EXPECT_LE(now, energy + 1e-9 * initial) << "step " << n;
       energy = now;
     }
     if (alpha > 0.0)

@@ -51,7 +51,8 @@ TEST(SphCase, DefaultsAndValues) {
   EXPECT_EQ(sph.kernel, "cubic-spline");
   EXPECT_EQ(sph.lattice, "square");
   EXPECT_EQ(sph.model, "drucker-prager");
-  EXPECT_DOUBLE_EQ(sph.cfl, 0.1);
+  EXPECT_DOUBLE_EQ(sph.cfl, 0.4);
+  EXPECT_EQ(sph.stress_update, "return-mapping");
   EXPECT_FALSE(sph.sound_speed);
   EXPECT_DOUBLE_EQ(sph.viscosity_alpha, 0.1);
   EXPECT_DOUBLE_EQ(sph.viscosity_beta, 0.0);
@@ -137,6 +138,11 @@ TEST(SphCase, UnknownKeyInNestedTable) {
 
 TEST(SphCase, UnknownWall) {
   expect_error("[sph]\ndx = 0.1\nwalls = [\"left\", \"top\"]\n", 16, "sph.walls", "one of left, right");
+}
+
+TEST(SphCase, UnknownStressUpdate) {
+  expect_error("[sph]\ndx = 0.1\nstress_update = \"implicit\"\n", 16, "sph.stress_update",
+               "one of return-mapping, explicit");
 }
 
 TEST(SphCase, CflOutOfRange) {
