@@ -35,6 +35,8 @@ packages=(
   libgtest-dev libbenchmark-dev
   # figures and reports (used through /usr/bin/python3)
   python3-matplotlib python3-h5py python3-numpy
+  # the performance page writes size variants of committed case files (scripts/performance_page.py)
+  python3-toml
   # the study report's test opens the page in headless Chromium (every figure must load)
   chromium
 )

@@ -2,9 +2,10 @@
 // Bui et al. (2008): one test per return zone (elastic, plastic flow with
 // λ̇ > 0, tension cracking to the apex, stress scaling), plastic volume
 // change with ψ = 0 and ψ > 0. The return mapping: on the surface after the
-// step, its plastic volume change, the apex, and the accuracy of both
-// against the closed-form solution of a shear that turns the deviator. The
-// Jaumann rate under rigid rotation. References are closed-form.
+// step and its plastic volume change. Both: Hooke inside, the apex, and the
+// accuracy against the closed-form solution of a shear that turns the
+// deviator. The Jaumann rate under rigid rotation. References are
+// closed-form.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -68,19 +69,22 @@ TEST(DruckerPrager, PlaneStrainConstants) {
 }
 
 TEST(DruckerPrager, ElasticZoneMatchesHooke) {
-  const DruckerPrager model(soil(10e3, 30.0, 0.0));
-  const Tensor stress = diagonal(-100e3, -100e3, -100e3);
-  const Tensor rate = shear_rate(1e-3);
-  const double dt = 1e-3;
-  const StressUpdate update = model.update(stress, rate, Tensor::Zero(), dt);
-  EXPECT_FALSE(update.plastic_flow || update.tension_cracking || update.stress_scaling);
-  const double G = 10e6 / 2.6;
-  EXPECT_NEAR(update.stress(0, 1), 2.0 * G * 1e-3 * dt, 1e-9);
-  EXPECT_NEAR(update.stress(0, 0), -100e3, 1e-9);
-  EXPECT_EQ(update.plastic_shear_strain_increment, 0.0);
-  // The same as the linear elastic model.
-  const LinearElastic elastic(10e6, 0.3);
-  EXPECT_TRUE(elastic.update(stress, rate, Tensor::Zero(), dt).stress.isApprox(update.stress, 1e-14));
+  // Inside the surface both updates are Hooke's law.
+  for (StressIntegration integration : {StressIntegration::explicit_rate, StressIntegration::return_mapping}) {
+    const DruckerPrager model(soil(10e3, 30.0, 0.0, integration));
+    const Tensor stress = diagonal(-100e3, -100e3, -100e3);
+    const Tensor rate = shear_rate(1e-3);
+    const double dt = 1e-3;
+    const StressUpdate update = model.update(stress, rate, Tensor::Zero(), dt);
+    EXPECT_FALSE(update.plastic_flow || update.tension_cracking || update.stress_scaling);
+    const double G = 10e6 / 2.6;
+    EXPECT_NEAR(update.stress(0, 1), 2.0 * G * 1e-3 * dt, 1e-9);
+    EXPECT_NEAR(update.stress(0, 0), -100e3, 1e-9);
+    EXPECT_EQ(update.plastic_shear_strain_increment, 0.0);
+    // The same as the linear elastic model.
+    const LinearElastic elastic(10e6, 0.3);
+    EXPECT_TRUE(elastic.update(stress, rate, Tensor::Zero(), dt).stress.isApprox(update.stress, 1e-14));
+  }
 }
 
 TEST(DruckerPrager, YieldWithPositiveMultiplierStaysOnSurface) {
@@ -171,19 +175,23 @@ TEST(DruckerPrager, DilatancyEqualToFrictionIsAssociated) {
               1e-6 * std::abs(expected.trace()));
 }
 
+// Hydrostatic tension beyond the apex plus a small deviator: both updates
+// end at the apex. The explicit one gets there by the tension cracking and
+// then the stress scaling (at the apex the strength is zero, so the scaling
+// removes the deviator); the return mapping in one step.
 TEST(DruckerPrager, TensionCrackingMovesToApex) {
-  const DruckerPrager model(soil(5e3, 30.0, 0.0));
-  const double apex_i1 = model.k_c() / model.alpha_phi();
-  // Hydrostatic tension beyond the apex plus a small deviator.
-  Tensor stress = diagonal(apex_i1, apex_i1, apex_i1);  // I1 = 3 × apex
-  stress(0, 1) = stress(1, 0) = 100.0;
-  const StressUpdate update = model.update(stress, Tensor::Zero(), Tensor::Zero(), 1e-4);
-  EXPECT_TRUE(update.tension_cracking);
-  EXPECT_NEAR(update.stress.trace(), apex_i1, 1e-9 * apex_i1);
-  // At the apex the strength is zero, so the scaling removes the deviator.
-  EXPECT_TRUE(update.stress_scaling);
-  EXPECT_NEAR(sqrt_j2(update.stress), 0.0, 1e-9);
-  EXPECT_NEAR(model.yield_function(update.stress), 0.0, 1e-6);
+  for (StressIntegration integration : {StressIntegration::explicit_rate, StressIntegration::return_mapping}) {
+    const DruckerPrager model(soil(5e3, 30.0, 0.0, integration));
+    const double apex_i1 = model.k_c() / model.alpha_phi();
+    Tensor stress = diagonal(apex_i1, apex_i1, apex_i1);  // I1 = 3 × apex
+    stress(0, 1) = stress(1, 0) = 100.0;
+    const StressUpdate update = model.update(stress, Tensor::Zero(), Tensor::Zero(), 1e-4);
+    EXPECT_TRUE(update.tension_cracking);
+    EXPECT_NEAR(update.stress.trace(), apex_i1, 1e-9 * apex_i1);
+    if (integration == StressIntegration::explicit_rate) EXPECT_TRUE(update.stress_scaling);
+    EXPECT_NEAR(sqrt_j2(update.stress), 0.0, 1e-9);
+    EXPECT_NEAR(model.yield_function(update.stress), 0.0, 1e-6);
+  }
 }
 
 TEST(DruckerPrager, StressScalingReturnsDeviatorToSurface) {
@@ -207,15 +215,6 @@ TEST(DruckerPrager, StressScalingReturnsDeviatorToSurface) {
   const double removed = strength;  // |Δs_xx| = |Δs_yy|
   const double expected = std::sqrt(2.0 / 3.0 * 2.0) * removed / (2.0 * model.shear_modulus());
   EXPECT_NEAR(update.plastic_shear_strain_increment, expected, 1e-9 * expected);
-}
-
-TEST(DruckerPragerReturnMapping, ElasticTrialInsideIsHooke) {
-  const DruckerPrager model(soil(10e3, 30.0, 0.0, StressIntegration::return_mapping));
-  const Tensor stress = diagonal(-100e3, -100e3, -100e3);
-  const StressUpdate update = model.update(stress, shear_rate(1e-3), Tensor::Zero(), 1e-3);
-  EXPECT_FALSE(update.plastic_flow || update.tension_cracking || update.stress_scaling);
-  const LinearElastic elastic(10e6, 0.3);
-  EXPECT_TRUE(elastic.update(stress, shear_rate(1e-3), Tensor::Zero(), 1e-3).stress.isApprox(update.stress, 1e-14));
 }
 
 TEST(DruckerPragerReturnMapping, EndsOnSurfaceWithThePotentialsVolumeChange) {
@@ -242,18 +241,6 @@ TEST(DruckerPragerReturnMapping, EndsOnSurfaceWithThePotentialsVolumeChange) {
     EXPECT_NEAR(update.plastic_shear_strain_increment, multiplier / std::sqrt(3.0), 1e-12);
     if (psi > 0.0) EXPECT_LT(update.stress.trace(), i1);  // dilatancy relieves the compression
   }
-}
-
-TEST(DruckerPragerReturnMapping, BeyondTheApexGoesToTheApex) {
-  const DruckerPrager model(soil(5e3, 30.0, 0.0, StressIntegration::return_mapping));
-  const double apex_i1 = model.k_c() / model.alpha_phi();
-  Tensor stress = diagonal(apex_i1, apex_i1, apex_i1);  // I1 = 3 × apex
-  stress(0, 1) = stress(1, 0) = 100.0;
-  const StressUpdate update = model.update(stress, Tensor::Zero(), Tensor::Zero(), 1e-4);
-  EXPECT_TRUE(update.tension_cracking);
-  EXPECT_NEAR(update.stress.trace(), apex_i1, 1e-9 * apex_i1);
-  EXPECT_NEAR(sqrt_j2(update.stress), 0.0, 1e-9);
-  EXPECT_NEAR(model.yield_function(update.stress), 0.0, 1e-6);
 }
 
 // Simple shear at a constant rate of a stress on the surface whose deviator
